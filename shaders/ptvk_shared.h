@@ -88,6 +88,38 @@ PTVK_CONST uint BIND_CAPTURE = 12u;    // storage buffer: vec4 clip position per
 PTVK_CONST uint BIND_COUNTERS = 11u;   // storage buffer: uint[8], tets per class (0 = discarded, 5 = near plane)
 PTVK_CONST uint PT_COUNTER_SLOTS = 8u;
 
+// ---------------------------------------------------------------- GPU radix sort
+// Set 0 of the radix-sort compute pipelines (their own layout; see
+// engine/render/GpuRadixSorter.hpp). A stable LSD sort of (key, value) uint
+// pairs, 8 bits per pass, reduce-then-scan: histogram per tile, one
+// exclusive scan over [digit][tile], stable scatter (ranks inside a tile by
+// subgroup ballots, Onesweep-style "warp-level multi-split").
+PTVK_CONST uint RADIX_BIND_KEYS_IN = 0u;
+PTVK_CONST uint RADIX_BIND_VALS_IN = 1u;
+PTVK_CONST uint RADIX_BIND_KEYS_OUT = 2u;
+PTVK_CONST uint RADIX_BIND_VALS_OUT = 3u;
+PTVK_CONST uint RADIX_BIND_HIST = 4u;      // uint[256 * tiles], digit-major
+PTVK_CONST uint RADIX_BIND_STATE = 5u;     // uint[4]: [0] = visible (non-NaN) keys
+PTVK_CONST uint RADIX_BIND_COMMANDS = 6u;  // VkDrawIndexedIndirectCommand per fan chunk
+PTVK_CONST uint RADIX_WG = 128u;           // invocations per workgroup (a multiple of every subgroup size)
+PTVK_CONST uint RADIX_ITEMS = 16u;         // keys per invocation per tile
+PTVK_CONST uint RADIX_TILE = 2048u;        // RADIX_WG * RADIX_ITEMS
+PTVK_CONST uint RADIX_BITS = 8u;
+PTVK_CONST uint RADIX_BINS = 256u;
+PTVK_CONST uint RADIX_SCAN_WG = 256u;
+// Key image of a NaN (discarded) key and of the padding past n: the largest
+// uint, so both sort after every finite key (whose image is < 0xFF800001).
+PTVK_CONST uint RADIX_DISCARD_KEY = 0xFFFFFFFFu;
+
+struct PtRadixPush {
+    uint n;        // keys
+    uint n_pad;    // n rounded up to whole tiles
+    uint tiles;
+    uint shift;    // digit = (key >> shift) & 255
+    uint chunks;   // fan draw chunks (radix_commands)
+    uint pad0, pad1, pad2;
+};
+
 // Colouring modes (specialization constant 0 of the draw fragment shader).
 PTVK_CONST uint COLOUR_AVERAGE = 0u;
 PTVK_CONST uint COLOUR_PREINTEGRATED = 1u;

@@ -32,4 +32,4 @@ endforeach()
 # asserted); they are built so they cannot rot.
 add_executable(ptvk_bench_sorter ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sorter.cpp)
 target_compile_options(ptvk_bench_sorter PRIVATE ${PTVK_WARNINGS})
-target_link_libraries(ptvk_bench_sorter PRIVATE ptvk_base)
+target_link_libraries(ptvk_bench_sorter PRIVATE ptvk_engine)

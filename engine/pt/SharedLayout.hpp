@@ -22,4 +22,8 @@ static_assert(offsetof(PtFrame, view_proj) == 192);
 static_assert(sizeof(PtFrame) == 256);
 static_assert(shared::PT_CASE_COUNT == 81 && shared::PT_CASE_COUNT <= 21 * 4, "case table fits uvec4[21]");
 static_assert(shared::PT_ORDER_SHIFT + 8 <= shared::PT_CASE_INDEX_SHIFT, "case word fields must not overlap");
+static_assert(shared::RADIX_TILE == shared::RADIX_WG * shared::RADIX_ITEMS);
+static_assert(shared::RADIX_BINS == 1u << shared::RADIX_BITS && 32 % shared::RADIX_BITS == 0);
+static_assert(shared::RADIX_BINS % shared::RADIX_WG == 0, "each invocation owns whole digits");
+static_assert(sizeof(shared::PtRadixPush) == 32);
 }  // namespace ptvk

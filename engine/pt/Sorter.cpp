@@ -264,7 +264,16 @@ Result<std::unique_ptr<Sorter>> make_sorter(std::string_view spec) {
         if (family == "bucket") return Ptr(std::make_unique<BucketSorter>(slabs));
         return Ptr(std::make_unique<AdaptiveSorter>(slabs));
     }
+    if (spec == kGpuRadixSpec)
+        return bad_spec(spec, "runs on the device; the renderer builds it (GpuRadixSorter), make_sorter cannot");
     return bad_spec(spec, "unknown sorter");
+}
+
+Result<void> check_sorter_spec(std::string_view spec) {
+    if (spec == kGpuRadixSpec) return success();
+    PTVK_TRY(auto sorter, make_sorter(spec));
+    (void)sorter;
+    return success();
 }
 
 }  // namespace ptvk

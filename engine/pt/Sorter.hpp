@@ -158,9 +158,16 @@ private:
     bool last_exact_ = false;
 };
 
+// The device-side sort (render/GpuRadixSorter.hpp). It needs a Vulkan
+// device, so make_sorter does not build it; the renderer does.
+inline constexpr std::string_view kGpuRadixSpec = "gpu-radix";
+
 // Parses "none", "bucket", "bucket:N", "exact", "radix", "adaptive",
 // "adaptive:N" (N = slab count, 1..BucketSorter::kMaxSlabs, default 20).
-// Anything else is an error naming the spec.
+// Anything else is an error naming the spec ("gpu-radix" too: see
+// check_sorter_spec).
 Result<std::unique_ptr<Sorter>> make_sorter(std::string_view spec);
+// Whether a scene may name `spec`: every make_sorter spec, and "gpu-radix".
+Result<void> check_sorter_spec(std::string_view spec);
 
 }  // namespace ptvk

@@ -4,6 +4,7 @@
 #include "pt/PsiTable.hpp"
 #include "pt/SharedLayout.hpp"
 #include "pt/Sorter.hpp"
+#include "render/GpuRadixSorter.hpp"
 #include "vk/Buffer.hpp"
 #include "vk/Check.hpp"
 #include "vk/Commands.hpp"
@@ -54,6 +55,11 @@ struct PtRenderer::Impl {
     std::unique_ptr<vk::TimestampQueries> queries;
     vk::Fence fence;
     std::unique_ptr<Sorter> sorter;
+    // "gpu-radix": the sorter above, seen as the device sort (else null).
+    GpuRadixSorter* gpu_sorter = nullptr;
+    // The buffers the draw reads: ours (CPU sorters) or the device sort's.
+    VkBuffer order_buffer = VK_NULL_HANDLE, command_buffer = VK_NULL_HANDLE;
+    VkCommandBuffer cmd_sort = VK_NULL_HANDLE;
     std::vector<float> keys_host;
     std::vector<std::uint32_t> order_host;
     VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -72,6 +78,7 @@ struct PtRenderer::Impl {
     vk::Pipeline capture_pipeline, baseline_pipeline;
     std::uint32_t last_draws = 0;
     void record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline, bool vertex_input);
+    Result<void> sort_on_cpu(FrameStats& st, shared::PtFrame& f, std::uint32_t& draws);
 };
 
 void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline, bool vertex_input) {
@@ -100,7 +107,8 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     }
     vkCmdBindIndexBuffer(cmd, fan_indices, 0, VK_INDEX_TYPE_UINT16);
-    if (last_draws > 0) vkCmdDrawIndexedIndirect(cmd, commands, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
+    if (last_draws > 0)
+        vkCmdDrawIndexedIndirect(cmd, command_buffer, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
     vkCmdEndRendering(cmd);
 }
 
@@ -171,17 +179,22 @@ Result<void> PtRenderer::Impl::upload_tf(const TransferFunction& tf_in) {
 
 Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
+    const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
     // The pass graph of this scene. Resource names are what the passes
-    // declare; nothing outside their union is created.
-    passes = {
-        {"classify", {"mesh", "cases", "frame"}, {"geom", "key", "counters"}},
-        {"readback_keys", {"key"}, {"key_readback"}},
-        {"sort_cpu", {"key_readback"}, {"order", "draw_command"}},
+    // declare; nothing outside their union is created. With the device sort
+    // the keys never leave the device: no readback, no CPU sort.
+    passes = {{"classify", {"mesh", "cases", "frame"}, {"geom", "key", "counters"}}};
+    if (gpu_sort) {
+        passes.push_back({"sort_gpu_radix", {"key"}, {"radix_buffers", "order", "draw_command"}});
+    } else {
+        passes.push_back({"readback_keys", {"key"}, {"key_readback"}});
+        passes.push_back({"sort_cpu", {"key_readback"}, {"order", "draw_command"}});
+    }
+    passes.push_back(
         {preint ? "draw_fans_preintegrated" : "draw_fans_average",
          preint ? std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf", "psi"}
                 : std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf"},
-         {"color"}},
-    };
+         {"color"}});
     if (scene.render.raster_baseline) {
         passes.push_back({"capture_fans", {"draw_command", "order", "mesh", "geom", "frame"}, {"capture"}});
         passes.push_back({"raster_baseline", {"capture", "draw_command"}, {"color"}});
@@ -200,6 +213,14 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
         return Error{"the mesh has " + std::to_string(tet_count) + " tets, more than the " +
                      std::to_string(std::uint64_t(max_dim) * max_dim) + " a " + std::to_string(max_dim) +
                      "^2 classification image holds"};
+    // Every per-tet array is bound as one storage buffer; the largest is the
+    // 16-byte tet records (the device sort's are 4 bytes per key).
+    const VkDeviceSize max_range = device->limits().maxStorageBufferRange;
+    if (VkDeviceSize(tet_count) * sizeof(Tet) > max_range ||
+        VkDeviceSize(mesh.vertex_count()) * 16 > max_range)
+        return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(mesh.vertex_count()) +
+                     " vertices) needs storage buffers larger than the " + std::to_string(max_range) +
+                     "-byte maxStorageBufferRange of '" + device->info().name + "'"};
     origin = mesh.bounds().center();
     const auto domain = tf_domain(mesh.scalar_range());
     scalar_lo = domain[0];
@@ -255,16 +276,30 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
                                      "classify"));
     PTVK_TRY(key, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32_SFLOAT, grid_w, grid_h, storage},
                                     "classify"));
-    PTVK_TRY(key_readback, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                              vk::MemoryUse::Readback, "sort"));
-    PTVK_TRY(order, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                       vk::MemoryUse::Upload, "sort"));
-    // Indexed indirect draws, one per chunk of PT_FAN_CHUNK tets, all
-    // replaying one static uint16 index pattern (see fan.vert).
-    {
+    if (gpu_sort) {
+        GpuRadixOptions go;
+        go.capacity = tet_count;
+        go.raw_capacity = grid_w * grid_h;  // the key image is copied whole
+        go.draw_commands = true;
+        PTVK_TRY(auto gs, GpuRadixSorter::create(*device, go));
+        gpu_sorter = gs.get();
+        sorter = std::move(gs);
+        order_buffer = gpu_sorter->order();
+        command_buffer = gpu_sorter->commands();
+    } else {
+        PTVK_TRY(key_readback, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4,
+                                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "sort"));
+        PTVK_TRY(order, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                           vk::MemoryUse::Upload, "sort"));
         const std::uint32_t chunks = (tet_count + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
         PTVK_TRY(commands, vk::Buffer::create(*device, VkDeviceSize(chunks) * sizeof(VkDrawIndexedIndirectCommand),
                                               VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
+        order_buffer = order;
+        command_buffer = commands;
+    }
+    // Indexed indirect draws, one per chunk of PT_FAN_CHUNK tets, all
+    // replaying one static uint16 index pattern (see fan.vert).
+    {
         const std::uint32_t pattern_tets = std::min(tet_count, sh::PT_FAN_CHUNK);
         std::vector<std::uint16_t> idx;
         idx.reserve(std::size_t(pattern_tets) * sh::PT_FAN_INDICES);
@@ -331,7 +366,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
     set->write_buffer(sh::BIND_CASES, ub, cases);
     set->write_buffer(sh::BIND_FRAME, ub, frame);
     set->write_buffer(sh::BIND_COUNTERS, sb, counters);
-    set->write_buffer(sh::BIND_ORDER, sb, order);
+    set->write_buffer(sh::BIND_ORDER, sb, order_buffer);
     if (uses("capture")) {
         PTVK_TRY(capture, vk::Buffer::create(*device, VkDeviceSize(tet_count) * sh::PT_FAN_SLOTS * 16,
                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -381,12 +416,46 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
     }
     PTVK_TRY(cmd_classify, pool->allocate());
     PTVK_TRY(cmd_draw, pool->allocate());
+    if (gpu_sort) {
+        PTVK_TRY(cmd_sort, pool->allocate());
+    }
     PTVK_TRY(auto q, vk::TimestampQueries::create(*device, 4));
     queries = std::make_unique<vk::TimestampQueries>(std::move(q));
 
-    PTVK_TRY(sorter, make_sorter(scene.render.sort));
-    keys_host.resize(tet_count);
-    order_host.reserve(tet_count);
+    if (!gpu_sort) {
+        PTVK_TRY(sorter, make_sorter(scene.render.sort));
+    }
+    if (!gpu_sort) {
+        keys_host.resize(tet_count);
+        order_host.reserve(tet_count);
+    }
+    return success();
+}
+
+// CPU sorters: read the keys back, sort, write the order and the draw
+// commands into mapped memory.
+Result<void> PtRenderer::Impl::sort_on_cpu(FrameStats& st, shared::PtFrame& f, std::uint32_t& draws) {
+    auto t0 = Clock::now();
+    key_readback.read(keys_host.data(), VkDeviceSize(tet_count) * 4);
+    counters.read(st.per_class.data(), sizeof(st.per_class));
+    st.readback_ms = ms_since(t0);
+    t0 = Clock::now();
+    sorter->sort(keys_host, order_host);
+    st.sort_ms = ms_since(t0);
+    st.sorter = std::string(sorter->name());
+    st.visible = static_cast<std::uint32_t>(order_host.size());
+    t0 = Clock::now();
+    if (!order_host.empty()) order.write(order_host.data(), order_host.size() * 4);
+    draws = 0;
+    for (std::uint32_t first = 0; first < st.visible; first += sh::PT_FAN_CHUNK, ++draws) {
+        const std::uint32_t n = std::min(sh::PT_FAN_CHUNK, st.visible - first);
+        const VkDrawIndexedIndirectCommand c{n * sh::PT_FAN_INDICES, 1u, 0u,
+                                             static_cast<std::int32_t>(first * sh::PT_FAN_SLOTS), 0u};
+        commands.write(&c, sizeof(c), VkDeviceSize(draws) * sizeof(c));
+    }
+    f.visible_count = st.visible;
+    frame.write(&f, sizeof(f));
+    st.upload_ms = ms_since(t0);
     return success();
 }
 
@@ -457,45 +526,49 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {m.grid_w, m.grid_h, 1};
-        vkCmdCopyImageToBuffer(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m.key_readback, 1, &region);
+        // The device sort reads the keys where they are copied; the CPU
+        // sorters read them from mapped memory.
+        vkCmdCopyImageToBuffer(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               m.gpu_sorter ? m.gpu_sorter->raw_keys() : m.key_readback.handle(), 1, &region);
         vk::image_barrier(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     }
-    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                       VK_ACCESS_2_HOST_READ_BIT);
+    if (m.gpu_sorter)
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    else
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     vk::end_commands(cmd);
     st.classify_submit_ms = vk::submit_and_wait(*m.device, cmd, m.fence);
     PTVK_TRY(st.classify_ms, m.queries->elapsed_ms(0, 1));
 
-    // ---- CPU: read back keys, sort, upload the order.
-    auto t0 = Clock::now();
-    m.key_readback.read(m.keys_host.data(), VkDeviceSize(m.tet_count) * 4);
-    m.counters.read(st.per_class.data(), sizeof(st.per_class));
-    st.readback_ms = ms_since(t0);
-    t0 = Clock::now();
-    m.sorter->sort(m.keys_host, m.order_host);
-    st.sort_ms = ms_since(t0);
-    st.sorter = std::string(m.sorter->name());
-    st.visible = static_cast<std::uint32_t>(m.order_host.size());
-    t0 = Clock::now();
-    if (!m.order_host.empty()) m.order.write(m.order_host.data(), m.order_host.size() * 4);
     std::uint32_t draws = 0;
-    for (std::uint32_t first = 0; first < st.visible; first += sh::PT_FAN_CHUNK, ++draws) {
-        const std::uint32_t n = std::min(sh::PT_FAN_CHUNK, st.visible - first);
-        const VkDrawIndexedIndirectCommand c{n * sh::PT_FAN_INDICES, 1u, 0u,
-                                             static_cast<std::int32_t>(first * sh::PT_FAN_SLOTS), 0u};
-        m.commands.write(&c, sizeof(c), VkDeviceSize(draws) * sizeof(c));
+    if (m.gpu_sorter) {
+        // ---- submit 2 (device sort): keys -> order -> draw commands, with
+        // nothing read back but the counters. Its own submission so the
+        // CPU clock times it (lavapipe's timestamps miss compute).
+        cmd = m.cmd_sort;
+        PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+        vk::begin_commands(cmd);
+        m.gpu_sorter->record(cmd, m.tet_count);
+        vk::end_commands(cmd);
+        st.sort_ms = vk::submit_and_wait(*m.device, cmd, m.fence);
+        m.counters.read(st.per_class.data(), sizeof(st.per_class));
+        st.visible = m.gpu_sorter->visible_count();
+        st.sorter = std::string(m.gpu_sorter->name());
+        // Every chunk: those past the visible tets have zero indices.
+        draws = (m.tet_count + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
+    } else {
+        PTVK_CHECK_OK(m.sort_on_cpu(st, f, draws));
     }
-    f.visible_count = st.visible;
-    m.frame.write(&f, sizeof(f));
-    st.upload_ms = ms_since(t0);
 
     if (st.per_class[5] > 0 && !m.draw_near_pipeline.handle()) {
         PTVK_TRY(m.draw_near_pipeline, m.make_draw_pipeline(true));
     }
 
-    // ---- submit 2: draw the fans.
+    // ---- last submit: draw the fans.
     cmd = m.cmd_draw;
     PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
     vk::begin_commands(cmd);

@@ -276,7 +276,7 @@ Result<void> read_render(const json& j, const Ctx& ctx, RenderOptions& o) {
     o.colouring = colouring == "average" ? Colouring::Average : Colouring::Preintegrated;
     PTVK_CHECK_OK(r.uint("psi_size", o.psi_size, 2, 4096));
     PTVK_CHECK_OK(r.string("sort", o.sort));
-    if (auto sorter = make_sorter(o.sort); !sorter) return r.err("$.render.sort", sorter.error().message);
+    if (auto ok = check_sorter_spec(o.sort); !ok) return r.err("$.render.sort", ok.error().message);
     PTVK_CHECK_OK(r.choice("framebuffer", fb, {"rgba32f", "rgba16f"}));
     o.framebuffer = fb == "rgba32f" ? FramebufferFormat::Rgba32f : FramebufferFormat::Rgba16f;
     PTVK_CHECK_OK(r.number("zero_tolerance", o.zero_tolerance, 0.0, 0.1));
@@ -307,9 +307,8 @@ Result<void> read_bench(const json& j, const Ctx& ctx, BenchDesc& b) {
     PTVK_CHECK_OK(read_string_list(r, "colouring", b.colouring, {"average", "preintegrated"}));
     PTVK_CHECK_OK(read_string_list(r, "sort", b.sort, {}));
     for (std::size_t i = 0; i < b.sort.size(); ++i)
-        if (b.sort[i] != "gpu-radix")
-            if (auto s = make_sorter(b.sort[i]); !s)
-                return r.err("$.bench.sort[" + std::to_string(i) + "]", s.error().message);
+        if (auto ok = check_sorter_spec(b.sort[i]); !ok)
+            return r.err("$.bench.sort[" + std::to_string(i) + "]", ok.error().message);
     PTVK_CHECK_OK(read_string_list(r, "framebuffer", b.framebuffer, {"rgba32f", "rgba16f"}));
     if (r.has("psi_size")) {
         const json& v = r.at("psi_size");

@@ -183,7 +183,10 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& opts) {
 
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceSubgroupSizeControlProperties size_control{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
     driver.pNext = &subgroup;
+    subgroup.pNext = &size_control;
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props2.pNext = &driver;
     vkGetPhysicalDeviceProperties2(d->physical_, &props2);
@@ -195,6 +198,10 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& opts) {
     d->info_.index = static_cast<std::uint32_t>(chosen);
     d->info_.timestamp_period_ns = d->props_.limits.timestampPeriod;
     d->info_.subgroup_size = subgroup.subgroupSize;
+    d->info_.subgroup_stages = subgroup.supportedStages;
+    d->info_.subgroup_ops = subgroup.supportedOperations;
+    d->info_.subgroup_min_size = size_control.minSubgroupSize ? size_control.minSubgroupSize : subgroup.subgroupSize;
+    d->info_.subgroup_max_size = size_control.maxSubgroupSize ? size_control.maxSubgroupSize : subgroup.subgroupSize;
     if (d->props_.apiVersion < VK_API_VERSION_1_3)
         return Error{"device '" + d->info_.name + "' supports Vulkan " + d->info_.api_version + "; ptvk needs 1.3"};
 
@@ -242,6 +249,10 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& opts) {
     e13.dynamicRendering = VK_TRUE;
     e13.synchronization2 = VK_TRUE;
     e13.maintenance4 = f13.maintenance4;
+    // Optional: the GPU radix sort asks for full subgroups where it can.
+    e13.subgroupSizeControl = f13.subgroupSizeControl;
+    e13.computeFullSubgroups = f13.subgroupSizeControl && f13.computeFullSubgroups;
+    d->info_.full_subgroups = e13.computeFullSubgroups == VK_TRUE;
     VkPhysicalDeviceVulkan12Features e12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     e12.pNext = &e13;
     e12.timelineSemaphore = VK_TRUE;

@@ -43,6 +43,14 @@ struct DeviceInfo {
     std::uint32_t index = 0;
     float timestamp_period_ns = 1.0f;
     std::uint32_t subgroup_size = 0;
+    // Subgroup sizes a compute dispatch may run with (Vulkan 1.3 subgroup
+    // size control), the stages and operations subgroups support, and
+    // whether pipelines may require full subgroups (computeFullSubgroups).
+    std::uint32_t subgroup_min_size = 0;
+    std::uint32_t subgroup_max_size = 0;
+    VkShaderStageFlags subgroup_stages = 0;
+    VkSubgroupFeatureFlags subgroup_ops = 0;
+    bool full_subgroups = false;
 };
 
 class Device {

@@ -106,13 +106,15 @@ struct SpecData {
 }  // namespace
 
 Result<Pipeline> create_compute_pipeline(Device& device, const std::string& name, VkPipelineLayout layout,
-                                         std::string_view shader, const SpecConstants& spec) {
+                                         std::string_view shader, const SpecConstants& spec,
+                                         VkPipelineShaderStageCreateFlags stage_flags) {
     PTVK_TRY(ShaderModule module, create_shader(device, shader));
     SpecData sd;
     sd.fill(spec);
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    ci.stage.flags = stage_flags;
     ci.stage.module = module;
     ci.stage.pName = "main";
     ci.stage.pSpecializationInfo = spec.values.empty() ? nullptr : &sd.info;

@@ -68,8 +68,10 @@ struct SpecConstants {
     std::vector<std::uint32_t> values;
 };
 
+// `stage_flags`: e.g. VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT.
 Result<Pipeline> create_compute_pipeline(Device& device, const std::string& name, VkPipelineLayout layout,
-                                         std::string_view shader, const SpecConstants& spec = {});
+                                         std::string_view shader, const SpecConstants& spec = {},
+                                         VkPipelineShaderStageCreateFlags stage_flags = 0);
 
 struct GraphicsPipelineDesc {
     std::string name;

@@ -4,6 +4,10 @@
 //
 // Built with the project as build/tests/ptvk_bench_sorter (use the Release
 // tree for figures). Run: build/tests/ptvk_bench_sorter [repeats=3]
+// It also runs the device sort (gpu-radix) on the default Vulkan device
+// (PTVK_DEVICE / lavapipe): once including the key upload and the order
+// readback (what the Sorter interface costs), once the device work alone
+// (what a frame with the sort on the device pays).
 //
 // Key sets:
 //   random        uniform depths: the first frame, or a mesh in arbitrary order.
@@ -11,6 +15,8 @@
 //                 small jitter (1% of the depth range), as for a mesh reordered
 //                 by a previous frame's sort after a small rotation.
 #include "pt/Sorter.hpp"
+#include "render/GpuRadixSorter.hpp"
+#include "vk/Device.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -65,6 +71,20 @@ int main(int argc, char** argv) {
         sorters.push_back(std::move(r).value());
     }
     sorters.push_back(std::make_unique<StdStableSorter>());
+    auto device = ptvk::vk::Device::create(ptvk::vk::device_options_from_env({}));
+    if (!device) {
+        std::fprintf(stderr, "no Vulkan device for gpu-radix: %s\n", device.error().message.c_str());
+        return 1;
+    }
+    auto gpu = ptvk::GpuRadixSorter::create(**device, {5000000u, 5000000u, false});
+    if (!gpu) {
+        std::fprintf(stderr, "%s\n", gpu.error().message.c_str());
+        return 1;
+    }
+    ptvk::GpuRadixSorter* gpu_sorter = gpu->get();
+    sorters.push_back(std::move(gpu).value());
+    std::printf("device: %s (%s), subgroup size %u\n", (*device)->info().name.c_str(),
+                (*device)->info().driver_info.c_str(), (*device)->info().subgroup_size);
 
     std::mt19937 rng(2006);
     std::printf("best of %d runs after one warm-up (scratch allocated)\n\n", repeats);
@@ -77,14 +97,23 @@ int main(int argc, char** argv) {
             for (auto& s : sorters) {
                 s->sort(keys, order);  // warm-up: scratch and order grow here
                 double best = 1e300;
-                for (int r = 0; r < repeats; ++r) best = std::min(best, ptvk::timed_sort(*s, keys, order).ms);
+                double best_device = 1e300;
+                for (int r = 0; r < repeats; ++r) {
+                    best = std::min(best, ptvk::timed_sort(*s, keys, order).ms);
+                    if (s.get() == gpu_sorter) best_device = std::min(best_device, gpu_sorter->last_device_ms());
+                }
                 if (s->name() == "radix") reference = order;
                 std::string check = "-";
                 if (s->last_was_exact()) check = (order == reference) ? "= radix" : "DIFFERS from radix";
                 std::printf("%-10zu %-14s %-18.*s %10.2f %12.1f %s\n", n, nearly ? "nearly sorted" : "random",
                             static_cast<int>(s->name().size()), s->name().data(), best, static_cast<double>(n) / (best * 1e3), check.c_str());
+                if (s.get() == gpu_sorter)
+                    std::printf("%-10zu %-14s %-18s %10.2f %12.1f (device work only)\n", n,
+                                nearly ? "nearly sorted" : "random", "gpu-radix", best_device,
+                                static_cast<double>(n) / (best_device * 1e3));
             }
         }
     }
+    sorters.clear();  // the device sort's objects go before their device
     return 0;
 }
