@@ -28,8 +28,9 @@ vec4 tf_lookup(float s) {
 }
 
 // Exact ray / tet intersection for class-5 (near-plane) tets: the ray
-// starts on the near plane at `origin`; returns false if it misses.
-bool near_segment(uint tet, vec3 origin, out float sf, out float sb, out float l) {
+// starts on the near plane at `origin` and goes along `dir` (unit length);
+// returns false if it misses.
+bool near_segment(uint tet, vec3 origin, vec3 dir, out float sf, out float sb, out float l) {
     const uvec4 ids = tets[tet];
     vec3 P[4];
     float S[4];
@@ -37,8 +38,6 @@ bool near_segment(uint tet, vec3 origin, out float sf, out float sb, out float l
         P[i] = vertices[ids[i]].xyz;
         S[i] = vertices[ids[i]].w;
     }
-    const vec3 dir = frame.eye_ortho.w > 0.5 ? -vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2])
-                                             : normalize(origin - frame.eye_ortho.xyz);
     float t0 = 0.0, t1 = 3.0e38;
     for (int f = 0; f < 4; ++f) {
         // Face opposite vertex f, normal pointing away from it.
@@ -77,7 +76,10 @@ void main() {
     float sb = v_sb_r / v_back_r.w;
     float sf = v_sf;
     float l = distance(back, v_front);  // world units: the view is rigid
-    if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET && !near_segment(v_near_tet, v_front, sf, sb, l)) discard;
+    // Near-plane tets: v_back_r carries the ray direction (fan_vertex.glsl).
+    if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET &&
+        !near_segment(v_near_tet, v_front, normalize(v_back_r.xyz), sf, sb, l))
+        discard;
 #if PT_PREINTEGRATED
     // Partial pre-integration (Moreland & Angel 2004): colour and tau linear
     // along the segment, Psi(a, b) from the table indexed by gamma = x/(1+x).

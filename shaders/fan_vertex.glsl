@@ -80,7 +80,14 @@ void near_plane_corner(uint tet, uint slot) {
     gl_Position = vec4(corner, 0.0, 1.0);
     v_front = (inverse(frame.view) * vec4(e, 1.0)).xyz;
     v_sf = 0.0;
-    v_back_r = vec4(0.0, 0.0, 0.0, 1.0);
+    // The ray direction travels separately (in v_back_r, unused by this
+    // path): from the interpolated near-plane point minus the eye it would
+    // cancel catastrophically when the near plane is close (1e-7 of the
+    // scene: the stress suite's "inside, near plane 1e-7"). In eye space it
+    // is (x / P00, y / P11, -1), linear on screen, so it interpolates
+    // exactly; the view is rigid, so its inverse rotation is the transpose.
+    const vec3 d_eye = frame.eye_ortho.w > 0.5 ? vec3(0.0, 0.0, -1.0) : vec3(corner.x / P[0][0], corner.y / P[1][1], -1.0);
+    v_back_r = vec4(transpose(mat3(frame.view)) * d_eye, 1.0);
     v_sb_r = 0.0;
     v_near_tet = tet;
 }

@@ -36,5 +36,6 @@ int cmd_devices(int argc, char** argv);
 int cmd_reference(int argc, char** argv);
 int cmd_diff(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
+int cmd_stress(int argc, char** argv);
 
 }  // namespace ptvk::app

@@ -17,6 +17,7 @@ const char* k_usage =
     "  devices                     list the Vulkan devices\n"
     "  reference SCENE.json [-o ref.exr] [--supersample N]   exact CPU ray integration (cached)\n"
     "  bench SCENE.json [-o DIR]   the scene's sweep: ms per stage, tets/s, B/tet, error vs the exact reference\n"
+    "  stress [--filter TEXT] [-o results.json]   numerical stability suite: PT vs the exact reference on extreme cases\n"
     "  diff A.exr B.exr [--false-colour err.png]   RMSE, PSNR, max/mean abs error, pixels above 1/255\n"
     "\n"
     "common options:\n"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
         if (cmd == "reference") return ptvk::app::cmd_reference(argc, argv);
         if (cmd == "diff") return ptvk::app::cmd_diff(argc, argv);
         if (cmd == "bench") return ptvk::app::cmd_bench(argc, argv);
+        if (cmd == "stress") return ptvk::app::cmd_stress(argc, argv);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "ptvk %s: %s\n", cmd.c_str(), e.what());
         return 1;

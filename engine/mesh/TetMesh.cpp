@@ -87,31 +87,28 @@ double signed_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3&
     return glm::dot(b - a, glm::cross(c - a, d - a)) / 6.0;
 }
 
+Degeneracy tet_degeneracy(const std::vector<glm::dvec3>& positions, const Tet& t, double* signed_vol) {
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+            if (t[i] == t[j]) return Degeneracy::RepeatedVertex;
+    const glm::dvec3 p[4] = {positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]};
+    double longest = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) longest = std::max(longest, glm::length(p[i] - p[j]));
+    const double v = signed_volume(p[0], p[1], p[2], p[3]);
+    if (signed_vol) *signed_vol = v;
+    return std::abs(v) > 1e-12 * longest * longest * longest ? Degeneracy::None : Degeneracy::ZeroVolume;
+}
+
 DegeneracyReport find_degenerate_tets(const TetMesh& mesh) {
     DegeneracyReport r;
     for (const auto& t : mesh.tets) {
-        bool repeated = false;
-        for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j) repeated |= t[i] == t[j];
-        if (repeated) {
-            ++r.repeated_vertex;
-            continue;
+        double v = 0.0;
+        switch (tet_degeneracy(mesh.positions, t, &v)) {
+            case Degeneracy::RepeatedVertex: ++r.repeated_vertex; break;
+            case Degeneracy::ZeroVolume: ++r.zero_volume; break;
+            case Degeneracy::None: (v > 0 ? r.positive : r.negative) += 1; break;
         }
-        const auto& a = mesh.positions[t[0]];
-        const auto& b = mesh.positions[t[1]];
-        const auto& c = mesh.positions[t[2]];
-        const auto& d = mesh.positions[t[3]];
-        double longest = 0;
-        const glm::dvec3 p[4] = {a, b, c, d};
-        for (int i = 0; i < 4; ++i)
-            for (int j = i + 1; j < 4; ++j) longest = std::max(longest, glm::length(p[i] - p[j]));
-        const double v = signed_volume(a, b, c, d);
-        if (std::abs(v) <= 1e-12 * longest * longest * longest)
-            ++r.zero_volume;
-        else if (v > 0)
-            ++r.positive;
-        else
-            ++r.negative;
     }
     return r;
 }

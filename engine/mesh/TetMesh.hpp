@@ -68,7 +68,13 @@ struct DegeneracyReport {
     std::size_t total() const { return repeated_vertex + zero_volume; }
 };
 
-// Counts degenerate tets. Relative tolerance: |V| <= 1e-12 * (longest edge)^3.
+// How a tet is degenerate: the one test the mesh report, the reference's
+// BVH and the renderer's upload share. Relative tolerance in double:
+// |V| <= 1e-12 * (longest edge)^3.
+enum class Degeneracy { None, RepeatedVertex, ZeroVolume };
+Degeneracy tet_degeneracy(const std::vector<glm::dvec3>& positions, const Tet& tet, double* signed_vol = nullptr);
+
+// Counts degenerate tets.
 DegeneracyReport find_degenerate_tets(const TetMesh& mesh);
 
 // Device-side bytes the mesh takes when uploaded (float positions, one float

@@ -181,14 +181,15 @@ glm::dvec4 ReferenceTracer::trace(const glm::dvec3& o, const glm::dvec3& d, doub
 
 // ------------------------------------------------------------------ camera rays
 
-ReferenceRay reference_camera_ray(const CameraState& cam, const glm::dmat4& inv_view_proj, double nx, double ny) {
+ReferenceRay reference_camera_ray(const CameraState& cam, const glm::dmat4& inv_view_proj, double nx, double ny,
+                                  bool start_at_near_plane) {
     glm::dvec4 a = inv_view_proj * glm::dvec4(nx, ny, 0.0, 1.0);
     glm::dvec4 b = inv_view_proj * glm::dvec4(nx, ny, 1.0, 1.0);
     a /= a.w;
     b /= b.w;
     ReferenceRay r;
     r.dir = glm::normalize(glm::dvec3(b) - glm::dvec3(a));
-    if (cam.ortho)
+    if (cam.ortho || start_at_near_plane)
         r.origin = glm::dvec3(a);  // on the near plane
     else
         r.origin = glm::dvec3(glm::inverse(cam.view)[3]);  // the eye: every perspective ray passes through it
@@ -234,7 +235,7 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
                         for (std::uint32_t i = 0; i < S; ++i) {
                             const double nx = (x + (i + 0.5) / S) / W * 2.0 - 1.0;
                             const double ny = (y + (j + 0.5) / S) / H * 2.0 - 1.0;
-                            const ReferenceRay ray = reference_camera_ray(cam, inv, nx, ny);
+                            const ReferenceRay ray = reference_camera_ray(cam, inv, nx, ny, opt.start_at_near_plane);
                             acc += tracer.trace(ray.origin, ray.dir, 0.0, scratch);
                         }
                     store(x, y, S == 1 ? acc : acc * inv_samples);
@@ -365,6 +366,7 @@ std::string reference_cache_key(const TetMesh& mesh, const TransferFunction& tf,
     f.value(opt.width);
     f.value(opt.height);
     f.value(opt.supersample);
+    if (opt.start_at_near_plane) f.value(std::uint8_t(1));  // absent = eye start: older keys stay valid
     char hex[17];
     std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(f.h));
     return hex;

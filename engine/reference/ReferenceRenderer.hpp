@@ -53,6 +53,10 @@ struct ReferenceOptions {
     std::uint32_t supersample = 1;  // per axis: s x s rays per pixel, averaged (1..64)
     unsigned threads = 0;           // 0 = hardware_concurrency
     bool progress = true;           // progress bar on stderr (only if it is a terminal and the run takes > 1 s)
+    // Start perspective rays on the near plane instead of at the eye, as PT
+    // does (it clips there): for comparisons where the near plane cuts the
+    // mesh, so that the clipping itself is not counted as error.
+    bool start_at_near_plane = false;
 };
 
 // The same image in double precision (premultiplied linear RGBA, row-major,
@@ -124,7 +128,8 @@ struct ReferenceRay {
     glm::dvec3 origin{0.0};
     glm::dvec3 dir{0.0, 0.0, -1.0};
 };
-ReferenceRay reference_camera_ray(const CameraState& cam, const glm::dmat4& inv_view_proj, double ndc_x, double ndc_y);
+ReferenceRay reference_camera_ray(const CameraState& cam, const glm::dmat4& inv_view_proj, double ndc_x, double ndc_y,
+                                  bool start_at_near_plane = false);
 
 // Renders one ray per pixel centre (NDC ((x+0.5)/W*2-1, (y+0.5)/H*2-1)), or
 // the average of an s x s grid of sub-pixel rays. Multithreaded over 16x16

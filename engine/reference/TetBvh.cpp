@@ -50,16 +50,7 @@ struct Task {
 }  // namespace
 
 bool tet_is_degenerate(const std::vector<glm::dvec3>& positions, const Tet& t) {
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-            if (t[i] == t[j]) return true;
-    const glm::dvec3 p[4] = {positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]};
-    double longest = 0.0;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) longest = std::max(longest, glm::length(p[i] - p[j]));
-    const double v = signed_volume(p[0], p[1], p[2], p[3]);
-    // Same relative tolerance as find_degenerate_tets (TetMesh.hpp).
-    return !(std::abs(v) > 1e-12 * longest * longest * longest);
+    return tet_degeneracy(positions, t) != Degeneracy::None;
 }
 
 double TetInterval::lambda(int k, const glm::dvec3& p) const {

@@ -258,7 +258,16 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
             v[4 * i + 3] = i < sv.size() ? static_cast<float>(sv[i]) : 0.0f;
         }
         PTVK_CHECK_OK(upload_buffer(vertices, v.data(), v.size() * sizeof(float), ssbo, "mesh"));
-        PTVK_CHECK_OK(upload_buffer(tets, mesh.tets.data(), mesh.tets.size() * sizeof(Tet), ssbo, "mesh"));
+        // Degenerate tets (a repeated vertex, or zero volume by the double-
+        // precision test the reference uses) are uploaded with all four ids
+        // equal: their projection is a point, so the classification discards
+        // them exactly. Classified in float, a flat tet seen from the side
+        // would get a thickness of rounding noise instead of zero (the
+        // stress suite's "only repeated-vertex tets" case).
+        std::vector<Tet> device_tets = mesh.tets;
+        for (Tet& t : device_tets)
+            if (tet_degeneracy(mesh.positions, t) != Degeneracy::None) t = {t[0], t[0], t[0], t[0]};
+        PTVK_CHECK_OK(upload_buffer(tets, device_tets.data(), device_tets.size() * sizeof(Tet), ssbo, "mesh"));
     }
     {
         const auto table = build_case_table();

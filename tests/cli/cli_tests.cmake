@@ -60,3 +60,9 @@ foreach(scene ${PTVK_BENCH_SCENES})
             ${scene} ${short})
   set_tests_properties(cli_bench_${name} PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 900)
 endforeach()
+
+# The numerical-stability suite (issue 5): every case must be finite, keep
+# alpha in [0, 1] and stay within its stated bound of the exact reference.
+add_test(NAME stress_suite COMMAND $<TARGET_FILE:ptvk> stress --validate -o ${CMAKE_CURRENT_BINARY_DIR}/stress.json)
+set_tests_properties(stress_suite PROPERTIES LABELS stress ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
+ptvk_cli(stress_no_match fail "no stress case matches" stress --filter no-such-case)
