@@ -198,6 +198,12 @@ std::string sci(double v) {
 double float_budget(double tau, double extent, int layers) {
     return 32.0 * kFloatEps * tau * extent + 4.0 * kFloatEps * layers + 1e-6;
 }
+// The rasteriser snaps fan vertices to its subpixel grid (1/256 pixel on
+// llvmpipe, coarser on no GPU we know of), which moves the planes the
+// thickness is interpolated from: where l changes by l_max over w pixels
+// (grazing rays, needles seen end-on), alpha moves by up to
+// tau * l_max / w / 128.
+double snap_budget(double tau, double l_max, double width_px) { return tau * l_max / width_px / 128.0; }
 // The psi table (512 x 512, bilinear in gamma = x / (1 + x)): measured
 // against the closed form over the regimes below (test_psi_table), its
 // interpolation error stays below 3e-4 of the colour; the TF texture adds
@@ -264,9 +270,18 @@ std::vector<StressCase> stress_cases() {
         k.name = "needle 1e-3 x 10";
         k.make_mesh = [] { return single({glm::dvec3(0, 0, 0), {1e-3, 0, 0}, {0, 1e-3, 0}, {0.3, 0.2, 10.0}}); };
         k.scene = base_scene(Colouring::Average, flat_tf(orange, 0.3));
-        k.scene.camera.direction = glm::dvec3(1.0, 0.2, 0.1);  // seen from the side: long and thin on screen
-        k.bound = float_budget(0.3, 10.0, 1);
-        k.why = "float thickness: 32 eps tau E";
+        // Seen end-on (orthographic, along the needle, the base filling the
+        // view): every covered pixel's ray runs ~10 units inside a tet whose
+        // cross-section is 1e-3, the thickest path a 1e-3 projection can
+        // hide. (From the side it would cover no pixel centre at all.)
+        const glm::dvec3 axis = glm::dvec3(0.3, 0.2, 10.0) - glm::dvec3(1e-3 / 3.0, 1e-3 / 3.0, 0.0);
+        k.scene.camera.projection = Projection::Orthographic;
+        k.scene.camera.direction = glm::normalize(axis);
+        k.scene.camera.target = glm::dvec3(1e-3 / 3.0, 1e-3 / 3.0, 0.0);
+        k.scene.camera.ortho_height = 1.6e-3;
+        // l goes from 0 to 10 across the ~25 pixels of the cross-section.
+        k.bound = float_budget(0.3, 10.0, 1) + snap_budget(0.3, 10.0, 25.0);
+        k.why = "subpixel snapping: l varies 10 over 25 px, so tau l / 25 px / 128";
         out.push_back(std::move(k));
     }
     {
@@ -367,6 +382,9 @@ std::vector<StressCase> stress_cases() {
         const double thick = 0.5 * pl.scale * pl.axes.z;
         k.scene = base_scene(Colouring::Preintegrated, linear_tf(0.5 / thick, 3.0 / thick));
         down_z(k.scene);
+        // Frame the y extent (2 units before scaling): an anisotropic slab
+        // 1000 times wider than tall would otherwise cover no pixel.
+        k.scene.camera.ortho_height = 2.5 * pl.scale * pl.axes.y;
         k.bound = kPsiBudget + float_budget(3.0 / thick, 2.0 * pl.scale * std::max(pl.axes.x, pl.axes.y), 6);
         k.why = "recentred in double: as the unit slab (psi table + float thickness)";
         out.push_back(std::move(k));
@@ -514,7 +532,7 @@ std::vector<StressCase> stress_cases() {
         // is float, worst at the silhouette, where a grazing ray's length
         // through the boundary tet changes fast across the pixel.
         k.bound = 2e-3;
-        k.why = "constant TF: float only, worst on silhouette pixels (grazing rays, ill-conditioned l)";
+        k.why = "constant TF: float, plus subpixel snapping on silhouette pixels (grazing rays, large grad l)";
         out.push_back(std::move(k));
     }
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
