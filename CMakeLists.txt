@@ -46,6 +46,10 @@ add_library(ptvk_base STATIC ${PTVK_BASE_SOURCES})
 target_include_directories(ptvk_base PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/shaders)
 target_compile_options(ptvk_base PRIVATE ${PTVK_WARNINGS})
 target_link_libraries(ptvk_base PUBLIC glm::glm nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
+# glTF context geometry and cameras (engine/scene/GltfScene.cpp): Debian's
+# prebuilt tinygltf, used only when a scene names a glTF file.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(ptvk_base PRIVATE TinyGLTF::TinyGLTF)
 target_compile_definitions(ptvk_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 if(PTVK_FUZZ)
@@ -115,7 +119,9 @@ target_link_libraries(ptvk_engine PUBLIC ptvk_base Vulkan::Vulkan OpenEXR::OpenE
 file(GLOB PTVK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/app/*.cpp)
 add_executable(ptvk ${PTVK_APP_SOURCES})
 target_compile_options(ptvk PRIVATE ${PTVK_WARNINGS})
-target_link_libraries(ptvk PRIVATE ptvk_engine)
+# GLFW is for the explorer's window only: the engine libraries stay free of it.
+find_package(glfw3 REQUIRED)
+target_link_libraries(ptvk PRIVATE ptvk_engine glfw)
 target_compile_definitions(ptvk PRIVATE PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------- tests

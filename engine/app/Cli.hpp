@@ -37,5 +37,8 @@ int cmd_reference(int argc, char** argv);
 int cmd_diff(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_stress(int argc, char** argv);
+// The windowed explorer (ExploreCommand.cpp) and its key list for --help.
+int cmd_explore(int argc, char** argv);
+const char* explore_keys_help();
 
 }  // namespace ptvk::app

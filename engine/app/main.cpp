@@ -19,6 +19,7 @@ const char* k_usage =
     "  bench SCENE.json [-o DIR]   the scene's sweep: ms per stage, tets/s, B/tet, error vs the exact reference\n"
     "  stress [--filter TEXT] [-o results.json]   numerical stability suite: PT vs the exact reference on extreme cases\n"
     "  diff A.exr B.exr [--false-colour err.png]   RMSE, PSNR, max/mean abs error, pixels above 1/255\n"
+    "  explore SCENE.json          the scene in a window: orbit, zoom, pan, keys below (ptvk explore --help)\n"
     "\n"
     "common options:\n"
     "  --set key.path=value        override a scene value (JSON, or a string)\n"
@@ -30,6 +31,8 @@ const char* k_usage =
 int main(int argc, char** argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
         std::fputs(k_usage, argc < 2 ? stderr : stdout);
+        std::fputs("\n", argc < 2 ? stderr : stdout);
+        std::fputs(ptvk::app::explore_keys_help(), argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
         if (cmd == "diff") return ptvk::app::cmd_diff(argc, argv);
         if (cmd == "bench") return ptvk::app::cmd_bench(argc, argv);
         if (cmd == "stress") return ptvk::app::cmd_stress(argc, argv);
+        if (cmd == "explore") return ptvk::app::cmd_explore(argc, argv);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "ptvk %s: %s\n", cmd.c_str(), e.what());
         return 1;

@@ -73,11 +73,13 @@ Result<RgbaImage> read_exr(const std::filesystem::path& path) {
     }
 }
 
+std::uint8_t srgb_byte(double encoded) { return static_cast<std::uint8_t>(std::lround(encoded * 255.0)); }
+
 Result<void> write_png(const std::filesystem::path& path, const RgbaImage& img, const glm::dvec3& bg) {
     std::vector<unsigned char> rgb(std::size_t(img.width) * img.height * 3);
     for (std::size_t i = 0; i < std::size_t(img.width) * img.height; ++i) {
         const glm::dvec3 c = composite_srgb(&img.pixels[4 * i], bg);
-        for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<unsigned char>(std::lround(c[k] * 255.0));
+        for (int k = 0; k < 3; ++k) rgb[3 * i + k] = srgb_byte(c[k]);
     }
     if (!stbi_write_png(path.string().c_str(), static_cast<int>(img.width), static_cast<int>(img.height), 3, rgb.data(),
                         static_cast<int>(img.width * 3)))

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -28,5 +29,8 @@ Result<void> write_image(const std::filesystem::path& path, const RgbaImage& ima
 double linear_to_srgb(double v);
 // Linear premultiplied pixel over the background, then sRGB in [0,1].
 glm::dvec3 composite_srgb(const float* rgba, const glm::dvec3& background);
+// An sRGB-encoded channel in [0, 1] as the byte PNGs (and the explorer's
+// window) store: rounded to nearest.
+std::uint8_t srgb_byte(double encoded);
 
 }  // namespace ptvk
