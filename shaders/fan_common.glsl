@@ -13,6 +13,13 @@ layout(location = 1) in float v_sf;
 layout(location = 2) in vec4 v_back_r;
 layout(location = 3) in float v_sb_r;
 layout(location = 4) flat in uint v_near_tet;
+#ifndef PT_CONTEXT_DEPTH
+#define PT_CONTEXT_DEPTH 0
+#endif
+#if PT_CONTEXT_DEPTH
+// Depth of the opaque context geometry (drawn first, same camera).
+layout(set = 0, binding = BIND_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
+#endif
 // The near-plane path (class 5) is compiled in only when the frame has such
 // tets: llvmpipe pays for its loops in every fragment otherwise.
 layout(constant_id = 0) const bool NEAR_PATH = false;
@@ -30,7 +37,7 @@ vec4 tf_lookup(float s) {
 // Exact ray / tet intersection for class-5 (near-plane) tets: the ray
 // starts on the near plane at `origin` and goes along `dir` (unit length);
 // returns false if it misses.
-bool near_segment(uint tet, vec3 origin, vec3 dir, out float sf, out float sb, out float l) {
+bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out float sf, out float sb) {
     const uvec4 ids = tets[tet];
     vec3 P[4];
     float S[4];
@@ -67,19 +74,48 @@ bool near_segment(uint tet, vec3 origin, vec3 dir, out float sf, out float sb, o
     }
     sf = s_end[0];
     sb = s_end[1];
-    l = t1 - t0;
+    xf = origin + t0 * dir;
+    xb = origin + t1 * dir;
     return true;
 }
 
+#if PT_CONTEXT_DEPTH
+// Eye-space depth (distance along the view axis) of a depth-buffer value,
+// from the projection's third row: perspective z_ndc = (P22 z + P32) / -z,
+// orthographic z_ndc = P22 z + P32 (glm's zero-to-one matrices).
+float depth_from_ndc(float z_ndc) {
+    const mat4 P = frame.proj;
+    return frame.eye_ortho.w > 0.5 ? (P[3][2] - z_ndc) / P[2][2] : P[3][2] / (z_ndc + P[2][2]);
+}
+#endif
+
 void main() {
+    vec3 front = v_front;
     vec3 back = v_back_r.xyz / v_back_r.w;  // see fan.vert
     float sb = v_sb_r / v_back_r.w;
     float sf = v_sf;
-    float l = distance(back, v_front);  // world units: the view is rigid
     // Near-plane tets: v_back_r carries the ray direction (fan_vertex.glsl).
     if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET &&
-        !near_segment(v_near_tet, v_front, normalize(v_back_r.xyz), sf, sb, l))
+        !near_segment(v_near_tet, v_front, normalize(v_back_r.xyz), front, back, sf, sb))
         discard;
+#if PT_CONTEXT_DEPTH
+    // An opaque surface on this pixel's ray cuts the segment where it lies
+    // (issue 8: per fragment, never whole tets): nothing behind it counts.
+    // front, back and the surface point are on one ray from the eye, so
+    // their eye-space depths order them and interpolate linearly along it.
+    const float z = texelFetch(opaque_depth, ivec2(gl_FragCoord.xy), 0).r;
+    if (z < 1.0) {
+        const float d_surface = depth_from_ndc(z);
+        const float d_front = -(frame.view * vec4(front, 1.0)).z, d_back = -(frame.view * vec4(back, 1.0)).z;
+        if (d_surface <= d_front) discard;
+        if (d_surface < d_back) {
+            const float u = (d_surface - d_front) / (d_back - d_front);
+            back = mix(front, back, u);
+            sb = mix(sf, sb, u);
+        }
+    }
+#endif
+    const float l = distance(back, front);  // world units: the view is rigid
 #if PT_PREINTEGRATED
     // Partial pre-integration (Moreland & Angel 2004): colour and tau linear
     // along the segment, Psi(a, b) from the table indexed by gamma = x/(1+x).

@@ -5,18 +5,8 @@
 
 layout(std430, set = 0, binding = BIND_VERTICES) readonly buffer Vertices { vec4 vertices[]; };
 layout(std430, set = 0, binding = BIND_TETS) readonly buffer Tets { uvec4 tets[]; };
-layout(std140, set = 0, binding = BIND_FRAME) uniform Frame {
-    mat4 view;
-    mat4 proj;
-    vec4 eye_ortho;
-    vec4 tf_range;
-    uint tet_count;
-    uint grid_width;
-    uint visible_count;
-    uint psi_size;
-    vec4 clip_planes;
-    mat4 view_proj;
-} frame;
+#define PT_FRAME_BINDING BIND_FRAME
+#include "pt_frame.glsl"
 
 // Clip w of a point: the last row of view_proj.
 float clip_w(vec3 x) {

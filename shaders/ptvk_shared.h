@@ -120,6 +120,14 @@ struct PtRadixPush {
     uint pad0, pad1, pad2;
 };
 
+// ---------------------------------------------------------------- context geometry
+// Scenes with a glTF (engine/scene/GltfScene.hpp) add to set 0: the opaque
+// pass's vertices (vec4 position, vec4 normal; recentred world, like the
+// tet mesh, so both use PtFrame's matrices) and, for the fan pass, the
+// opaque depth. Scenes without one have neither binding.
+PTVK_CONST uint BIND_OPAQUE_VERTICES = 14u;  // storage buffer
+PTVK_CONST uint BIND_OPAQUE_DEPTH = 13u;     // combined sampler, D32_SFLOAT
+
 // Colouring modes (specialization constant 0 of the draw fragment shader).
 PTVK_CONST uint COLOUR_AVERAGE = 0u;
 PTVK_CONST uint COLOUR_PREINTEGRATED = 1u;

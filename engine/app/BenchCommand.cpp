@@ -10,6 +10,7 @@
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
 #include "scene/Camera.hpp"
+#include "scene/SceneContext.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -60,21 +61,28 @@ struct Config {
     }
 };
 
-// The camera of view k of `views` on the scene's orbit (a full turn about
-// its axis unless the scene gives an orbit of its own).
-CameraState view_camera(const Scene& s, const TetMesh& mesh, const glm::dvec3& origin, std::uint32_t k,
-                        std::uint32_t views, double aspect) {
+// The camera of view k of `views`: the frames of the glTF animation when
+// the scene has one, else views on the scene's orbit (a full turn about its
+// axis unless the scene gives an orbit of its own).
+CameraState view_camera(const Scene& s, const SceneContext& context, const TetMesh& mesh, const glm::dvec3& origin,
+                        std::uint32_t k, std::uint32_t views, double aspect) {
+    if (context.camera)
+        return make_camera(context.camera_for_frame(s.camera, k, views), mesh.bounds(),
+                           context.depth_bounds(mesh.bounds()), origin, aspect);
     CameraDesc d = s.camera;
     if (d.orbit.frames == 0) d.orbit.degrees = 360.0;
     d.orbit.frames = views;
-    return make_camera(d, mesh.bounds(), origin, aspect, k);
+    return make_camera(d, mesh.bounds(), context.depth_bounds(mesh.bounds()), origin, aspect, k);
 }
 
 Result<int> run_bench(const CommonArgs& a) {
     PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
     if (!scene.bench) return Error{a.positional[0] + ": $.bench is missing; it names the sweep ptvk bench runs"};
-    const BenchDesc& b = *scene.bench;
     PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    PTVK_TRY(const SceneContext context, load_scene_context(scene));
+    // An animated glTF camera replaces the orbit: one view per keyframe.
+    BenchDesc b = *scene.bench;
+    if (context.keyframes() > 0) b.views = context.keyframes();
     PTVK_TRY(auto device, vk::Device::create(device_options(a)));
     const fs::path out_dir = !a.output.empty() ? fs::path(a.output)
                              : !b.output.empty() ? b.output
@@ -105,11 +113,12 @@ Result<int> run_bench(const CommonArgs& a) {
             Scene s = scene;
             s.image.width = sz[0];
             s.image.height = sz[1];
-            const CameraState cam = view_camera(s, mesh, origin, v, b.views, double(sz[0]) / sz[1]);
+            const CameraState cam = view_camera(s, context, mesh, origin, v, b.views, double(sz[0]) / sz[1]);
             ReferenceOptions opt;
             opt.width = sz[0];
             opt.height = sz[1];
             opt.supersample = b.reference_supersample;
+            opt.opaque = context.opaque();
             opt.progress = !a.quiet;
             PTVK_TRY(RgbaImage ref, cached_reference(mesh, s, cam, origin, opt, nullptr));
             list.push_back(std::move(ref));
@@ -130,11 +139,11 @@ Result<int> run_bench(const CommonArgs& a) {
         s.render.framebuffer = c.framebuffer == "rgba32f" ? FramebufferFormat::Rgba32f : FramebufferFormat::Rgba16f;
         s.image.width = c.width;
         s.image.height = c.height;
-        PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, s));
+        PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, s, context.opaque()));
         const double bytes_per_tet = memory_json(*device, mesh.tet_count())["bytes_per_tet"].get<double>();
         for (std::uint32_t v = 0; v < b.views; ++v) {
             progress(c.label() + ", view " + std::to_string(v));
-            const CameraState cam = view_camera(s, mesh, origin, v, b.views, double(c.width) / c.height);
+            const CameraState cam = view_camera(s, context, mesh, origin, v, b.views, double(c.width) / c.height);
             renderer->set_moving(false);
             for (std::uint32_t w = 0; w < b.warmup; ++w) PTVK_CHECK_OK(renderer->render(cam).error_or_ok());
             std::map<std::string, std::vector<double>> ms;
@@ -174,11 +183,11 @@ Result<int> run_bench(const CommonArgs& a) {
             s.render.sort = b.sort.front();
             s.image.width = sz[0];
             s.image.height = sz[1];
-            PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, s));
+            PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, s, context.opaque()));
             for (std::uint32_t v = 0; v < b.views; ++v) {
                 progress("raster-only baseline " + std::to_string(sz[0]) + "x" + std::to_string(sz[1]) + ", view " +
                          std::to_string(v));
-                const CameraState cam = view_camera(s, mesh, origin, v, b.views, double(sz[0]) / sz[1]);
+                const CameraState cam = view_camera(s, context, mesh, origin, v, b.views, double(sz[0]) / sz[1]);
                 std::vector<double> draws;
                 for (std::uint32_t k = 0; k < b.warmup + b.repeats; ++k) {
                     PTVK_CHECK_OK(renderer->render(cam).error_or_ok());

@@ -31,6 +31,7 @@
 #include "image/ImageIo.hpp"
 #include "pt/Sorter.hpp"
 #include "render/PtRenderer.hpp"
+#include "scene/SceneContext.hpp"
 #include "vk/Buffer.hpp"
 #include "vk/Check.hpp"
 #include "vk/Commands.hpp"
@@ -274,8 +275,10 @@ void compose_window(const RgbaImage& img, VkExtent2D extent, bool bgra, const gl
 
 class Explorer {
 public:
-    Explorer(Scene scene, const TetMesh& mesh, vk::Device& device, GLFWwindow* window, ExploreOptions opts)
-        : scene_(std::move(scene)), mesh_(mesh), device_(device), window_(window), opts_(std::move(opts)),
+    Explorer(Scene scene, const TetMesh& mesh, const SceneContext& context, vk::Device& device, GLFWwindow* window,
+             ExploreOptions opts)
+        : scene_(std::move(scene)), mesh_(mesh), context_(context), depth_bounds_(context.depth_bounds(mesh.bounds())),
+          device_(device), window_(window), opts_(std::move(opts)),
           camera_(scene_.camera, mesh.bounds()), presets_(make_tf_presets(scene_.tf)),
           sorters_(sorter_cycle(scene_.render.sort)), opacity_scale_(scene_.tf.opacity_scale) {
         // The explorer's policy is adaptive unless the scene already is.
@@ -317,6 +320,8 @@ private:
 
     Scene scene_;
     const TetMesh& mesh_;
+    const SceneContext& context_;  // glTF opaque geometry (drawn) and camera (the starting view)
+    Bounds depth_bounds_;
     vk::Device& device_;
     GLFWwindow* window_;
     ExploreOptions opts_;
@@ -428,7 +433,7 @@ Result<void> Explorer::ensure_renderer() {
     // Free the old renderer first, so that two sets of mesh buffers never
     // have to fit at once.
     renderer_.reset();
-    PTVK_TRY(renderer_, PtRenderer::create(device_, mesh_, scene_));
+    PTVK_TRY(renderer_, PtRenderer::create(device_, mesh_, scene_, context_.opaque()));
     rebuild_ = false;
     return success();
 }
@@ -439,7 +444,7 @@ Result<void> Explorer::render_frame(bool moving, bool read_window) {
     if (!presentable) return success();  // minimised: nothing to show
     PTVK_CHECK_OK(ensure_renderer());
     const double aspect = double(renderer_->width()) / double(renderer_->height());
-    const CameraState cam = camera_.state(mesh_.bounds(), renderer_->origin(), aspect);
+    const CameraState cam = camera_.state(mesh_.bounds(), renderer_->origin(), aspect, &depth_bounds_);
     renderer_->set_moving(moving);
     PTVK_TRY(stats_, renderer_->render(cam));
     PTVK_TRY(std::vector<float> pixels, renderer_->read_image());
@@ -814,6 +819,10 @@ Result<int> run_explore(const CommonArgs& a) {
     PTVK_TRY(ExploreOptions opts, explore_options(a));
     PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
     PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    // A glTF context: its geometry is drawn, and its camera (at rest) is
+    // where the explorer starts.
+    PTVK_TRY(const SceneContext context, load_scene_context(scene));
+    scene.camera = context.camera_for_frame(scene.camera, 0, 1);
 
     GlfwLibrary glfw;
     if (!glfw.ok) {
@@ -841,7 +850,7 @@ Result<int> run_explore(const CommonArgs& a) {
     }
     PTVK_TRY(auto device, vk::Device::create(dopts));
     {
-        Explorer ex(std::move(scene), mesh, *device, window.get(), opts);
+        Explorer ex(std::move(scene), mesh, context, *device, window.get(), opts);
         PTVK_CHECK_OK(ex.init());
         PTVK_CHECK_OK(ex.run());
     }

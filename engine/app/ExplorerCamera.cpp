@@ -111,8 +111,9 @@ CameraDesc ExplorerCamera::desc() const {
     return d;
 }
 
-CameraState ExplorerCamera::state(const Bounds& world_bounds, const glm::dvec3& origin, double aspect) const {
-    return make_camera(desc(), world_bounds, origin, aspect);
+CameraState ExplorerCamera::state(const Bounds& world_bounds, const glm::dvec3& origin, double aspect,
+                                  const Bounds* depth_bounds) const {
+    return make_camera(desc(), world_bounds, depth_bounds ? *depth_bounds : world_bounds, origin, aspect);
 }
 
 std::string ExplorerCamera::scene_snippet() const {

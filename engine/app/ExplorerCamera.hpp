@@ -44,7 +44,10 @@ public:
     // The camera as a scene description: eye, target and up given, no orbit.
     CameraDesc desc() const;
     // make_camera(desc(), ...) in the renderer's recentred frame.
-    CameraState state(const Bounds& world_bounds, const glm::dvec3& origin, double aspect) const;
+    // `depth_bounds`: what the automatic clip planes enclose when it is more
+    // than the mesh (opaque context geometry).
+    CameraState state(const Bounds& world_bounds, const glm::dvec3& origin, double aspect,
+                      const Bounds* depth_bounds = nullptr) const;
     // `"camera": {...}` for a scene file, every field make_camera reads, in
     // world coordinates, with doubles printed so that they parse back to the
     // same values.

@@ -7,6 +7,7 @@
 #include "metrics/ImageMetrics.hpp"
 #include "reference/ReferenceRenderer.hpp"
 #include "scene/Camera.hpp"
+#include "scene/SceneContext.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -57,10 +58,14 @@ int cmd_reference(int argc, char** argv) {
         if (!ss || *ss < 1 || *ss > 16) return Error{"--supersample needs an integer from 1 to 16"};
         if (!frame || *frame < 0) return Error{"--frame needs a non-negative integer"};
         const glm::dvec3 origin = mesh.bounds().center();
-        const CameraState cam = make_camera(scene.camera, mesh.bounds(), origin,
-                                            double(scene.image.width) / scene.image.height,
-                                            static_cast<std::uint32_t>(*frame));
+        PTVK_TRY(const SceneContext context, load_scene_context(scene));
+        // --frame K: frame K of the animation (one per keyframe), or of the orbit.
+        const auto f = static_cast<std::uint32_t>(*frame);
+        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, std::max(1u, context.keyframes())),
+                                            mesh.bounds(), context.depth_bounds(mesh.bounds()), origin,
+                                            double(scene.image.width) / scene.image.height, f);
         ReferenceOptions opt;
+        opt.opaque = context.opaque();
         opt.width = scene.image.width;
         opt.height = scene.image.height;
         opt.supersample = static_cast<std::uint32_t>(*ss);

@@ -6,6 +6,7 @@
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
 #include "scene/Camera.hpp"
+#include "scene/SceneContext.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -24,10 +25,15 @@ Result<int> run_render(const CommonArgs& a) {
                                        ? std::filesystem::path(out).replace_extension(".report.json")
                                        : scene.output.report;
     PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    // A glTF context: opaque geometry, a camera, its animation (none are
+    // loaded or built for a scene without one).
+    PTVK_TRY(const SceneContext context, load_scene_context(scene));
     PTVK_TRY(auto device, vk::Device::create(device_options(a)));
-    PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, scene));
+    PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
     const double aspect = double(scene.image.width) / double(scene.image.height);
-    const auto frames_arg = parse_int(extra_value(a, "--frames", "1"));
+    // An animation gives one frame per keyframe unless --frames says otherwise.
+    const std::string default_frames = std::to_string(std::max(1u, context.keyframes()));
+    const auto frames_arg = parse_int(extra_value(a, "--frames", default_frames));
     if (!frames_arg || *frames_arg < 1 || *frames_arg > 100000)
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
     const auto frames = static_cast<std::uint32_t>(*frames_arg);
@@ -35,10 +41,13 @@ Result<int> run_render(const CommonArgs& a) {
     FrameStats last;
     double baseline_sum = 0, draw_sum = 0;
     for (std::uint32_t f = 0; f < frames; ++f) {
-        const CameraState cam = make_camera(scene.camera, mesh.bounds(), renderer->origin(), aspect, f);
+        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), mesh.bounds(),
+                                            context.depth_bounds(mesh.bounds()), renderer->origin(), aspect, f);
         renderer->set_moving(frames > 1 && f + 1 < frames);
         PTVK_TRY(last, renderer->render(cam));
         auto fj = frame_json(last, mesh.tet_count());
+        const glm::dvec3 eye = cam.eye + renderer->origin(), at = cam.target + renderer->origin();
+        fj["camera"] = {{"eye", {eye.x, eye.y, eye.z}}, {"target", {at.x, at.y, at.z}}};
         if (scene.render.raster_baseline) {
             // The same triangles with trivial shaders, then the frame again so
             // the image written is the PT one.

@@ -135,16 +135,16 @@ glm::dvec4 ReferenceTracer::integrate_segment(double s0, double s1, double l) co
     return out;
 }
 
-glm::dvec4 ReferenceTracer::trace(const glm::dvec3& o, const glm::dvec3& d, double t_min,
-                                  ReferenceScratch& scratch) const {
+glm::dvec4 ReferenceTracer::trace(const glm::dvec3& o, const glm::dvec3& d, double t_min, ReferenceScratch& scratch,
+                                  double t_max) const {
     scratch.candidates.clear();
     scratch.segments.clear();
-    bvh_.candidates(o, d, t_min, std::numeric_limits<double>::infinity(), scratch.stack, scratch.candidates);
+    bvh_.candidates(o, d, t_min, t_max, scratch.stack, scratch.candidates);
     TetInterval iv;
     for (std::uint32_t t : scratch.candidates) {
         const Tet& tet = tets_[t];
         if (!ray_tet_interval(positions_, tet, o, d, iv)) continue;
-        const double t0 = std::max(iv.t_enter, t_min), t1 = iv.t_exit;
+        const double t0 = std::max(iv.t_enter, t_min), t1 = std::min(iv.t_exit, t_max);
         if (!(t1 > t0)) continue;  // missed, behind the start, or a zero-length graze
         const double sv[4] = {scalar_[tet[0]], scalar_[tet[1]], scalar_[tet[2]], scalar_[tet[3]]};
         const double s_min = std::min({sv[0], sv[1], sv[2], sv[3]}), s_max = std::max({sv[0], sv[1], sv[2], sv[3]});
@@ -200,6 +200,57 @@ ReferenceRay reference_camera_ray(const CameraState& cam, const glm::dmat4& inv_
 
 namespace {
 
+// The opaque triangles in the recentred frame.
+struct OpaqueTriangles {
+    std::vector<std::array<glm::dvec3, 3>> p, n;
+    std::vector<glm::dvec3> colour;
+};
+
+OpaqueTriangles opaque_triangles(const GltfScene& g, const glm::dvec3& origin) {
+    OpaqueTriangles t;
+    for (const GltfMesh& m : g.meshes)
+        for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+            std::array<glm::dvec3, 3> p, n;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = m.indices[i + std::size_t(k)];
+                p[std::size_t(k)] = m.positions[v] - origin;
+                n[std::size_t(k)] = v < m.normals.size() ? m.normals[v] : glm::dvec3(0, 0, 1);
+            }
+            t.p.push_back(p);
+            t.n.push_back(n);
+            t.colour.push_back(glm::dvec3(m.base_colour));
+        }
+    return t;
+}
+
+// Nearest hit t > t_min (Moller-Trumbore in double); returns false on a miss.
+bool nearest_opaque_hit(const OpaqueTriangles& tri, const glm::dvec3& o, const glm::dvec3& d, double t_min, double& t_hit,
+                        std::size_t& which, glm::dvec2& bary) {
+    bool hit = false;
+    t_hit = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < tri.p.size(); ++i) {
+        const auto& p = tri.p[i];
+        const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+        const glm::dvec3 q = glm::cross(d, e2);
+        const double det = glm::dot(e1, q);
+        if (det == 0.0) continue;
+        const glm::dvec3 s = o - p[0];
+        const double u = glm::dot(s, q) / det;
+        if (u < 0.0 || u > 1.0) continue;
+        const glm::dvec3 r = glm::cross(s, e1);
+        const double v = glm::dot(d, r) / det;
+        if (v < 0.0 || u + v > 1.0) continue;
+        const double t = glm::dot(e2, r) / det;
+        if (t > t_min && t < t_hit) {
+            t_hit = t;
+            which = i;
+            bary = {u, v};
+            hit = true;
+        }
+    }
+    return hit;
+}
+
 template <class Store>
 Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
                           const glm::dvec3& origin, const ReferenceOptions& opt, Store&& store) {
@@ -210,6 +261,11 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
     if (!finite(cam.view) || !finite(cam.proj) || !finite(inv) || !finite(glm::inverse(cam.view)))
         return Error{"reference: camera matrices are not invertible"};
     PTVK_TRY(const ReferenceTracer tracer, ReferenceTracer::create(mesh, tf, origin));
+    const OpaqueTriangles opaque = opt.opaque ? opaque_triangles(*opt.opaque, origin) : OpaqueTriangles{};
+    if (double(opaque.p.size()) * opt.width * opt.height * opt.supersample * opt.supersample > 4e10)
+        return Error{"reference: " + std::to_string(opaque.p.size()) +
+                     " context triangles are too many for its brute-force opaque test at this size"};
+    const glm::dvec3 view_axis = -glm::dvec3(glm::transpose(glm::dmat3(cam.view))[2]);
 
     const std::uint32_t W = opt.width, H = opt.height, S = opt.supersample;
     const std::uint32_t tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
@@ -236,7 +292,23 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
                             const double nx = (x + (i + 0.5) / S) / W * 2.0 - 1.0;
                             const double ny = (y + (j + 0.5) / S) / H * 2.0 - 1.0;
                             const ReferenceRay ray = reference_camera_ray(cam, inv, nx, ny, opt.start_at_near_plane);
-                            acc += tracer.trace(ray.origin, ray.dir, 0.0, scratch);
+                            double t_hit = std::numeric_limits<double>::infinity();
+                            std::size_t which = 0;
+                            glm::dvec2 bary(0.0);
+                            const bool hit = !opaque.p.empty() &&
+                                             nearest_opaque_hit(opaque, ray.origin, ray.dir, 0.0, t_hit, which, bary);
+                            glm::dvec4 c = tracer.trace(ray.origin, ray.dir, 0.0, scratch, t_hit);
+                            if (hit) {
+                                // The surface behind the volume in front of it.
+                                const auto& vn = opaque.n[which];
+                                const glm::dvec3 nrm =
+                                    glm::normalize((1.0 - bary.x - bary.y) * vn[0] + bary.x * vn[1] + bary.y * vn[2]);
+                                const glm::dvec3 p = ray.origin + t_hit * ray.dir;
+                                const glm::dvec3 to_eye = cam.ortho ? -view_axis : cam.eye - p;
+                                const double ndl = std::abs(glm::dot(nrm, glm::normalize(to_eye)));
+                                c += (1.0 - c.w) * glm::dvec4(opaque.colour[which] * (0.25 + 0.75 * ndl), 1.0);
+                            }
+                            acc += c;
                         }
                     store(x, y, S == 1 ? acc : acc * inv_samples);
                 }
@@ -367,6 +439,14 @@ std::string reference_cache_key(const TetMesh& mesh, const TransferFunction& tf,
     f.value(opt.height);
     f.value(opt.supersample);
     if (opt.start_at_near_plane) f.value(std::uint8_t(1));  // absent = eye start: older keys stay valid
+    if (opt.opaque)  // absent = no context geometry: older keys stay valid
+        for (const GltfMesh& m : opt.opaque->meshes) {
+            f.value(std::uint64_t(m.indices.size()));
+            for (std::uint32_t i : m.indices) f.value(i);
+            for (const auto& v : m.positions) f.value(v.x), f.value(v.y), f.value(v.z);
+            for (const auto& v : m.normals) f.value(v.x), f.value(v.y), f.value(v.z);
+            for (int k = 0; k < 4; ++k) f.value(m.base_colour[k]);
+        }
     char hex[17];
     std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(f.h));
     return hex;

@@ -37,12 +37,14 @@
 #include "mesh/TetMesh.hpp"
 #include "reference/TetBvh.hpp"
 #include "scene/Camera.hpp"
+#include "scene/GltfScene.hpp"
 #include "scene/Scene.hpp"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,12 @@ struct ReferenceOptions {
     // does (it clips there): for comparisons where the near plane cuts the
     // mesh, so that the clipping itself is not counted as error.
     bool start_at_near_plane = false;
+    // Opaque context geometry (a scene's glTF): each ray stops at the
+    // nearest triangle and the surface, shaded as the opaque pass shades it
+    // (base colour * (0.25 + 0.75 |n . l|), headlight), shows behind the
+    // volume in front of it. Tested by brute force per ray: meant for
+    // context geometry of modest size.
+    const GltfScene* opaque = nullptr;
 };
 
 // The same image in double precision (premultiplied linear RGBA, row-major,
@@ -96,7 +104,9 @@ public:
     // recentred frame and d of unit length (so t is in world units).
     // Afterwards scratch.segments holds the ray's crossings in the order
     // they were composited.
-    glm::dvec4 trace(const glm::dvec3& o, const glm::dvec3& d, double t_min, ReferenceScratch& scratch) const;
+    // Only t_min <= t <= t_max counts (t_max: an opaque surface).
+    glm::dvec4 trace(const glm::dvec3& o, const glm::dvec3& d, double t_min, ReferenceScratch& scratch,
+                     double t_max = std::numeric_limits<double>::infinity()) const;
 
     // The exact integral of one segment of length l whose scalar goes
     // linearly from s0 (front) to s1 (back): premultiplied rgb, and the

@@ -5,6 +5,7 @@
 #include "pt/SharedLayout.hpp"
 #include "pt/Sorter.hpp"
 #include "render/GpuRadixSorter.hpp"
+#include "scene/GltfScene.hpp"
 #include "vk/Buffer.hpp"
 #include "vk/Check.hpp"
 #include "vk/Commands.hpp"
@@ -66,8 +67,22 @@ struct PtRenderer::Impl {
     bool color_valid = false;
     bool first_frame = true;
 
+    // Opaque context geometry (scenes with a glTF): one vertex/index buffer
+    // for all meshes, a draw per mesh with its base colour, and the depth
+    // image the fan pass clips against.
+    struct OpaqueDraw {
+        std::uint32_t first_index, index_count;
+        glm::vec4 colour;
+    };
+    std::vector<OpaqueDraw> opaque_draws;
+    vk::Buffer opaque_vertices, opaque_indices;
+    vk::Image opaque_depth;
+    vk::Sampler depth_sampler;
+    vk::Pipeline opaque_pipeline;
+    void record_opaque(VkCommandBuffer cmd);
+
     bool uses(const std::string& r) const { return resources.count(r) != 0; }
-    Result<void> build(const TetMesh& mesh);
+    Result<void> build(const TetMesh& mesh, const GltfScene* context);
     Result<void> upload_image(vk::Image& image, const void* data, VkDeviceSize bytes, VkImageLayout final_layout);
     Result<void> upload_tf(const TransferFunction& tf);
     Result<vk::Pipeline> make_draw_pipeline(bool near_path);
@@ -85,7 +100,8 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
     VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     ca.imageView = color.view();
     ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    // Over the opaque pass's image when there is one, else cleared.
+    ca.loadOp = uses("opaque_depth") ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
     ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     ca.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // premultiplied: the background is composited later
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -112,13 +128,62 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
     vkCmdEndRendering(cmd);
 }
 
+void PtRenderer::Impl::record_opaque(VkCommandBuffer cmd) {
+    vk::image_barrier(cmd, opaque_depth.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_ASPECT_DEPTH_BIT);
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = color.view();
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = opaque_depth.view();
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {color.width(), color.height()}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(color.width()), float(color.height()), 0, 1};
+    VkRect2D sc{{0, 0}, {color.width(), color.height()}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_pipeline);
+    VkDescriptorSet ds = set->handle();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &ds, 0, nullptr);
+    vkCmdBindIndexBuffer(cmd, opaque_indices, 0, VK_INDEX_TYPE_UINT32);
+    for (const OpaqueDraw& d : opaque_draws) {
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_ALL, 0, sizeof(d.colour), &d.colour);
+        vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    // The fans blend over this colour and read this depth.
+    vk::image_barrier(cmd, opaque_depth.handle(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+}
+
 Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
+    const bool context = uses("opaque_depth");
     vk::GraphicsPipelineDesc d;
-    d.name = std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (near_path ? "_near" : "");
+    d.name = std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (context ? "_context" : "") +
+             (near_path ? "_near" : "");
     d.layout = layout;
     d.vertex_shader = "fan.vert";
-    d.fragment_shader = preint ? "fan_preint.frag" : "fan_average.frag";
+    d.fragment_shader = std::string(preint ? "fan_preint" : "fan_average") + (context ? "_context" : "") + ".frag";
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
     d.fragment_spec.values = {near_path ? 1u : 0u};
@@ -177,7 +242,7 @@ Result<void> PtRenderer::Impl::upload_tf(const TransferFunction& tf_in) {
     return upload_image(tf_texture, texels.data(), texels.size() * sizeof(float), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
-Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
+Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* context) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
     const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
     // The pass graph of this scene. Resource names are what the passes
@@ -190,11 +255,16 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
         passes.push_back({"readback_keys", {"key"}, {"key_readback"}});
         passes.push_back({"sort_cpu", {"key_readback"}, {"order", "draw_command"}});
     }
+    // Opaque context geometry first: the fans blend over it and are cut by
+    // its depth per fragment.
+    const bool opaque = context && !context->meshes.empty();
+    if (opaque) passes.push_back({"opaque_context", {"context_mesh", "frame"}, {"color", "opaque_depth"}});
     passes.push_back(
         {preint ? "draw_fans_preintegrated" : "draw_fans_average",
          preint ? std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf", "psi"}
                 : std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf"},
          {"color"}});
+    if (opaque) passes.back().reads.push_back("opaque_depth");
     if (scene.render.raster_baseline) {
         passes.push_back({"capture_fans", {"draw_command", "order", "mesh", "geom", "frame"}, {"capture"}});
         passes.push_back({"raster_baseline", {"capture", "draw_command"}, {"color"}});
@@ -329,6 +399,35 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                                       "framebuffer"));
     PTVK_TRY(sampler, vk::create_linear_clamp_sampler(*device));
+    if (opaque) {
+        // All meshes in one buffer pair, recentred like the tet mesh (in
+        // double, then float), vec4 position + vec4 normal per vertex.
+        std::vector<float> v;
+        std::vector<std::uint32_t> idx;
+        for (const GltfMesh& gm : context->meshes) {
+            const auto base = static_cast<std::uint32_t>(v.size() / 8);
+            for (std::size_t i = 0; i < gm.positions.size(); ++i) {
+                const glm::dvec3 q = gm.positions[i] - origin;
+                const glm::dvec3 n = i < gm.normals.size() ? gm.normals[i] : glm::dvec3(0, 0, 1);
+                v.insert(v.end(), {float(q.x), float(q.y), float(q.z), 1.0f, float(n.x), float(n.y), float(n.z), 0.0f});
+            }
+            opaque_draws.push_back({static_cast<std::uint32_t>(idx.size()), static_cast<std::uint32_t>(gm.indices.size()),
+                                    glm::vec4(gm.base_colour)});
+            for (std::uint32_t i : gm.indices) idx.push_back(base + i);
+        }
+        if (v.empty() || idx.empty()) return Error{"the glTF context has no triangles to draw"};
+        if (VkDeviceSize(v.size()) * 4 > max_range)
+            return Error{"the glTF context geometry needs a storage buffer larger than maxStorageBufferRange"};
+        PTVK_CHECK_OK(upload_buffer(opaque_vertices, v.data(), v.size() * 4, ssbo, "context"));
+        PTVK_CHECK_OK(upload_buffer(opaque_indices, idx.data(), idx.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "context"));
+        PTVK_TRY(opaque_depth, vk::Image::create(*device,
+                                                 {VK_IMAGE_TYPE_2D, VK_FORMAT_D32_SFLOAT, scene.image.width,
+                                                  scene.image.height,
+                                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
+                                                 "context"));
+        // texelFetch only, and D32 need not support linear filtering.
+        PTVK_TRY(depth_sampler, vk::create_nearest_clamp_sampler(*device));
+    }
 
     // Storage images live in GENERAL.
     PTVK_TRY(double ms0, pool->run_once([&](VkCommandBuffer cmd) {
@@ -351,6 +450,10 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
                 {sh::BIND_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all}};
     if (uses("psi")) bindings.push_back({sh::BIND_PSI, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all});
     if (uses("capture")) bindings.push_back({sh::BIND_CAPTURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+    if (opaque) {
+        bindings.push_back({sh::BIND_OPAQUE_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+        bindings.push_back({sh::BIND_OPAQUE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all});
+    }
     PTVK_TRY(set_layout, vk::create_set_layout(*device, bindings));
     PTVK_TRY(auto ds, vk::DescriptorSet::create(*device, set_layout, bindings));
     set = std::make_unique<vk::DescriptorSet>(std::move(ds));
@@ -382,12 +485,17 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
                                              vk::MemoryUse::DeviceLocal, "baseline"));
         set->write_buffer(sh::BIND_CAPTURE, sb, capture);
     }
+    if (opaque) {
+        set->write_buffer(sh::BIND_OPAQUE_VERTICES, sb, opaque_vertices);
+        set->write_sampled_image(sh::BIND_OPAQUE_DEPTH, opaque_depth.view(), depth_sampler);
+    }
     set->write_storage_image(sh::BIND_GEOM, geom.view());
     set->write_storage_image(sh::BIND_KEY, key.view());
     set->write_sampled_image(sh::BIND_TF, tf_texture.view(), sampler);
 
     VkDescriptorSetLayout layouts[] = {set_layout};
-    PTVK_TRY(layout, vk::create_pipeline_layout(*device, layouts));
+    // The opaque pass pushes each mesh's base colour.
+    PTVK_TRY(layout, vk::create_pipeline_layout(*device, layouts, opaque ? 16u : 0u));
     {
         vk::GraphicsPipelineDesc d;
         d.name = "classify";
@@ -401,6 +509,18 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh) {
         PTVK_TRY(classify_pipeline, vk::create_graphics_pipeline(*device, d));
     }
     PTVK_TRY(draw_pipeline, make_draw_pipeline(false));
+    if (opaque) {
+        vk::GraphicsPipelineDesc d;
+        d.name = "opaque_context";
+        d.layout = layout;
+        d.vertex_shader = "opaque.vert";
+        d.fragment_shader = "opaque.frag";
+        d.color_formats = {color_format};
+        d.depth_format = VK_FORMAT_D32_SFLOAT;
+        d.depth_test = true;
+        d.depth_write = true;
+        PTVK_TRY(opaque_pipeline, vk::create_graphics_pipeline(*device, d));
+    }
     if (uses("capture")) {
         if (!device->features().vertexPipelineStoresAndAtomics)
             return Error{"the raster baseline needs vertexPipelineStoresAndAtomics, which '" + device->info().name +
@@ -588,6 +708,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
     m.queries->write(cmd, 2, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     m.last_draws = draws;
+    if (m.uses("opaque_depth")) m.record_opaque(cmd);
     m.record_fan_draw(cmd, st.per_class[5] > 0 ? m.draw_near_pipeline.handle() : m.draw_pipeline.handle(), false);
     m.queries->write(cmd, 3, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
     vk::end_commands(cmd);
@@ -712,13 +833,14 @@ PtRenderer::~PtRenderer() {
     if (impl_ && impl_->device) impl_->device->wait_idle();
 }
 
-Result<std::unique_ptr<PtRenderer>> PtRenderer::create(vk::Device& device, const TetMesh& mesh, const Scene& scene) {
+Result<std::unique_ptr<PtRenderer>> PtRenderer::create(vk::Device& device, const TetMesh& mesh, const Scene& scene,
+                                                      const GltfScene* context) {
     auto impl = std::make_unique<Impl>();
     impl->device = &device;
     impl->scene = scene;
     if (mesh.tet_count() == 0) return Error{"the mesh has no tets"};
     if (mesh.tet_count() > 0xffffffffull / 2) return Error{"too many tets for 32-bit indices"};
-    PTVK_CHECK_OK(impl->build(mesh));
+    PTVK_CHECK_OK(impl->build(mesh, context));
     return std::unique_ptr<PtRenderer>(new PtRenderer(std::move(impl)));
 }
 

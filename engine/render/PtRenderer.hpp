@@ -22,6 +22,7 @@
 namespace ptvk {
 
 class Sorter;
+struct GltfScene;
 
 struct FrameStats {
     double classify_ms = 0;   // GPU timestamps around the classification draw
@@ -45,7 +46,10 @@ struct PassInfo {
 
 class PtRenderer {
 public:
-    static Result<std::unique_ptr<PtRenderer>> create(vk::Device& device, const TetMesh& mesh, const Scene& scene);
+    // `context`: opaque glTF geometry to draw first (SceneContext::opaque());
+    // null builds no opaque pass, depth image or context pipelines.
+    static Result<std::unique_ptr<PtRenderer>> create(vk::Device& device, const TetMesh& mesh, const Scene& scene,
+                                                      const GltfScene* context = nullptr);
     ~PtRenderer();
 
     // Renders one frame into the colour target.

@@ -10,6 +10,11 @@ namespace ptvk {
 
 CameraState make_camera(const CameraDesc& d, const Bounds& b, const glm::dvec3& origin, double aspect,
                         std::uint32_t frame) {
+    return make_camera(d, b, b, origin, aspect, frame);
+}
+
+CameraState make_camera(const CameraDesc& d, const Bounds& b, const Bounds& depth_bounds, const glm::dvec3& origin,
+                        double aspect, std::uint32_t frame) {
     CameraState c;
     c.ortho = d.projection == Projection::Orthographic;
     const double radius = std::max(0.5 * b.diagonal(), 1e-300);
@@ -37,15 +42,16 @@ CameraState make_camera(const CameraDesc& d, const Bounds& b, const glm::dvec3& 
 
     // Automatic clip planes enclose the bounding sphere; a camera inside the
     // mesh gets a near plane at 1e-4 of the radius.
-    const double dist = glm::length(b.center() - origin - eye);
-    c.near_plane = d.near_plane > 0 ? d.near_plane : std::max(dist - 1.01 * radius, 1e-4 * radius);
-    c.far_plane = d.far_plane > 0 ? d.far_plane : dist + 1.01 * radius;
+    const double depth_radius = std::max(0.5 * depth_bounds.diagonal(), 1e-300);
+    const double dist = glm::length(depth_bounds.center() - origin - eye);
+    c.near_plane = d.near_plane > 0 ? d.near_plane : std::max(dist - 1.01 * depth_radius, 1e-4 * depth_radius);
+    c.far_plane = d.far_plane > 0 ? d.far_plane : dist + 1.01 * depth_radius;
     if (c.far_plane <= c.near_plane) c.far_plane = c.near_plane * 2.0;
     if (c.ortho) {
         const double h = d.ortho_height > 0 ? d.ortho_height : 2.0 * radius * 1.05;
         const double w = h * aspect;
         // Orthographic boxes may start behind the eye: keep near >= 0 only for perspective.
-        const double n = d.near_plane > 0 ? d.near_plane : dist - 1.01 * radius;
+        const double n = d.near_plane > 0 ? d.near_plane : dist - 1.01 * depth_radius;
         c.near_plane = n;
         c.proj = glm::ortho(-0.5 * w, 0.5 * w, -0.5 * h, 0.5 * h, n, c.far_plane);
     } else {

@@ -25,5 +25,10 @@ struct CameraState {
 // view on the orbit (0 when there is none).
 CameraState make_camera(const CameraDesc& desc, const Bounds& world_bounds, const glm::dvec3& origin, double aspect,
                         std::uint32_t frame = 0);
+// The same, with automatic clip planes that enclose `depth_bounds` (the
+// mesh and any opaque context geometry) while the view still frames
+// `world_bounds` (the mesh).
+CameraState make_camera(const CameraDesc& desc, const Bounds& world_bounds, const Bounds& depth_bounds,
+                        const glm::dvec3& origin, double aspect, std::uint32_t frame = 0);
 
 }  // namespace ptvk

@@ -118,6 +118,15 @@ struct OutputDesc {
     std::filesystem::path report;   // "" = next to the image, .json
 };
 
+// Opaque context geometry and cameras from a glTF 2.0 file (scene key
+// "context"; engine/scene/GltfScene.hpp, engine/scene/SceneContext.hpp).
+struct ContextDesc {
+    std::filesystem::path gltf;     // .gltf or .glb, relative to the scene file
+    bool geometry = true;           // draw its triangle meshes as opaque surfaces
+    std::string camera;             // "" = the scene's own camera; else a glTF camera (or its node) by name
+    std::string animation;          // "" = none; else the animation that moves that camera drives the frames
+};
+
 struct Scene {
     std::filesystem::path path;     // the scene file ("" for built-in)
     std::string description;
@@ -128,6 +137,7 @@ struct Scene {
     RenderOptions render;
     OutputDesc output;
     std::optional<BenchDesc> bench;
+    std::optional<ContextDesc> context;
 };
 
 struct SceneLoadOptions {

@@ -417,6 +417,22 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
         s.bench.emplace();
         PTVK_CHECK_OK(read_bench(r.at("bench"), ctx, *s.bench));
     }
+    if (r.has("context")) {
+        ObjectReader c(r.at("context"), "$.context", ctx.file);
+        PTVK_CHECK_OK(c.check_object());
+        ContextDesc cd;
+        if (!c.has("gltf")) return c.err("$.context", "needs 'gltf' (a .gltf or .glb file)");
+        std::string file;
+        PTVK_CHECK_OK(c.string("gltf", file));
+        PTVK_TRY(cd.gltf, ctx.resolve(file, "$.context.gltf"));
+        PTVK_CHECK_OK(c.boolean("geometry", cd.geometry));
+        PTVK_CHECK_OK(c.string("camera", cd.camera));
+        PTVK_CHECK_OK(c.string("animation", cd.animation));
+        PTVK_CHECK_OK(c.finish());
+        if (!cd.animation.empty() && cd.camera.empty())
+            return c.err("$.context.animation", "names an animation but no 'camera' for it to move");
+        s.context = cd;
+    }
     if (r.has("output")) {
         ObjectReader out(r.at("output"), "$.output", ctx.file);
         PTVK_CHECK_OK(out.check_object());

@@ -78,10 +78,11 @@ Image& Image::operator=(Image&& o) noexcept {
     return *this;
 }
 
-Result<Sampler> create_linear_clamp_sampler(Device& device) {
+namespace {
+Result<Sampler> create_clamp_sampler(Device& device, VkFilter filter) {
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    si.magFilter = VK_FILTER_LINEAR;
-    si.minFilter = VK_FILTER_LINEAR;
+    si.magFilter = filter;
+    si.minFilter = filter;
     si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     si.maxLod = 0.0f;
@@ -89,5 +90,9 @@ Result<Sampler> create_linear_clamp_sampler(Device& device) {
     PTVK_VK_TRY(vkCreateSampler(device, &si, nullptr, &s), "vkCreateSampler");
     return Sampler(device, s);
 }
+}  // namespace
+
+Result<Sampler> create_linear_clamp_sampler(Device& device) { return create_clamp_sampler(device, VK_FILTER_LINEAR); }
+Result<Sampler> create_nearest_clamp_sampler(Device& device) { return create_clamp_sampler(device, VK_FILTER_NEAREST); }
 
 }  // namespace ptvk::vk

@@ -46,6 +46,7 @@ using Sampler = Handle<VkSampler, vkDestroySampler>;
 // Linear filtering, clamp to edge, unnormalised off: texel centres sit at
 // (i + 0.5) / size, which the shaders rely on.
 Result<Sampler> create_linear_clamp_sampler(Device& device);
+Result<Sampler> create_nearest_clamp_sampler(Device& device);
 
 // Bytes per texel of the formats the engine uses.
 std::uint32_t format_bytes(VkFormat format);

@@ -66,3 +66,18 @@ endforeach()
 add_test(NAME stress_suite COMMAND $<TARGET_FILE:ptvk> stress --validate -o ${CMAKE_CURRENT_BINARY_DIR}/stress.json)
 set_tests_properties(stress_suite PROPERTIES LABELS stress ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
 ptvk_cli(stress_no_match fail "no stress case matches" stress --filter no-such-case)
+
+# glTF context (issue 8): an animation of 3 keyframes gives 3 frames with
+# the keyframe cameras, or 5 interpolated ones with --frames 5; bad files
+# and bad keys are clear errors.
+set(CTX ${CMAKE_SOURCE_DIR}/tests/data/scenes)
+add_test(NAME cli_context_animation_frames COMMAND bash -c
+  "$<TARGET_FILE:ptvk> render ${CTX}/context_anim.json -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/anim.exr && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_camera_path.py ${CMAKE_CURRENT_BINARY_DIR}/anim.report.json 0,0,4 1,0.5,4 1,0.5,2.5 && $<TARGET_FILE:ptvk> render ${CTX}/context_anim.json -q --validate --frames 5 -o ${CMAKE_CURRENT_BINARY_DIR}/anim5.exr && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_camera_path.py ${CMAKE_CURRENT_BINARY_DIR}/anim5.report.json 0,0,4 0.75,0.375,4 1,0.5,3.625 1,0.5,3.0625 1,0.5,2.5")
+set_tests_properties(cli_context_animation_frames PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
+ptvk_cli(context_quad_render ok "wrote" render ${CTX}/context_quad.json --validate -o ${CMAKE_CURRENT_BINARY_DIR}/quad.png)
+add_test(NAME cli_context_bench COMMAND bash -c
+  "$<TARGET_FILE:ptvk> bench ${CTX}/context_quad.json -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/bench_context && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${CMAKE_CURRENT_BINARY_DIR}/bench_context")
+set_tests_properties(cli_context_bench PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 300)
+ptvk_cli(context_bad_gltf fail "lines.gltf.*meshes\\[0\\]\\.primitives\\[0\\]" render ${CTX}/context_lines.json -o ${CMAKE_CURRENT_BINARY_DIR}/lines.exr)
+ptvk_cli(context_unknown_key fail "context_quad.json: [$].context.cam: unknown key" render ${CTX}/context_quad.json --set context.cam=1)
+ptvk_cli(context_unknown_camera fail "no camera named 'Side'.*'Top'" render ${CTX}/context_quad.json --set context.camera=Side)

@@ -1,0 +1,7 @@
+#version 460
+// Partial pre-integrated colouring against opaque context geometry: see
+// fan_common.glsl (PT_CONTEXT_DEPTH).
+#extension GL_GOOGLE_include_directive : require
+#define PT_PREINTEGRATED 1
+#define PT_CONTEXT_DEPTH 1
+#include "fan_common.glsl"
