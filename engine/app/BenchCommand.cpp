@@ -317,17 +317,8 @@ Result<int> run_bench(const CommonArgs& a) {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {}, {});
-    if (!args || args->positional.size() != 1) {
-        std::fprintf(stderr, "usage: ptvk bench SCENE.json [-o OUT_DIR] [--set k=v] [--data DIR] [--validate]\n");
-        return 2;
-    }
-    auto r = run_bench(*args);
-    if (!r) {
-        std::fprintf(stderr, "ptvk bench: %s\n", r.error().message.c_str());
-        return 1;
-    }
-    return *r;
+    return run_subcommand("bench", argc, argv, {}, {}, true,
+                          "usage: ptvk bench SCENE.json [-o OUT_DIR] [--set k=v] [--data DIR] [--validate]\n", run_bench);
 }
 
 }  // namespace ptvk::app

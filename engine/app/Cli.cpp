@@ -1,5 +1,7 @@
 #include "app/Cli.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 
 namespace ptvk::app {
@@ -63,6 +65,26 @@ vk::DeviceOptions device_options(const CommonArgs& a) {
     o.device = a.device;
     o.validation = a.validate;
     return vk::device_options_from_env(o);
+}
+
+int run_subcommand(const char* name, int argc, char** argv, const std::vector<std::string>& value_flags,
+                   const std::vector<std::string>& bool_flags, bool one_positional, const char* usage,
+                   Result<int> (*run)(const CommonArgs&)) {
+    auto args = parse_args(argc, argv, 2, value_flags, bool_flags);
+    if (!args) {
+        std::fprintf(stderr, "ptvk %s: %s\n%s", name, args.error().message.c_str(), usage);
+        return 2;
+    }
+    if (one_positional && args->positional.size() != 1) {
+        std::fputs(usage, stderr);
+        return 2;
+    }
+    auto r = run(*args);
+    if (!r) {
+        std::fprintf(stderr, "ptvk %s: %s\n", name, r.error().message.c_str());
+        return 1;
+    }
+    return *r;
 }
 
 }  // namespace ptvk::app

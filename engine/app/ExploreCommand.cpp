@@ -871,22 +871,8 @@ int cmd_explore(int argc, char** argv) {
             return 0;
         }
     }
-    auto args = parse_args(argc, argv, 2, {"--frames", "--keys", "--resize", "--screenshot", "--still-ms"},
-                           {"--orbit", "--no-vsync", "--verbose"});
-    if (!args) {
-        std::fprintf(stderr, "ptvk explore: %s\n%s", args.error().message.c_str(), k_usage);
-        return 2;
-    }
-    if (args->positional.size() != 1) {
-        std::fputs(k_usage, stderr);
-        return 2;
-    }
-    auto r = run_explore(*args);
-    if (!r) {
-        std::fprintf(stderr, "ptvk explore: %s\n", r.error().message.c_str());
-        return 1;
-    }
-    return *r;
+    return run_subcommand("explore", argc, argv, {"--frames", "--keys", "--resize", "--screenshot", "--still-ms"},
+                          {"--orbit", "--no-vsync", "--verbose"}, true, k_usage, run_explore);
 }
 
 }  // namespace ptvk::app

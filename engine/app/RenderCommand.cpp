@@ -104,21 +104,10 @@ Result<int> run_render(const CommonArgs& a) {
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {"--frames"}, {"--baseline"});
-    if (!args) {
-        std::fprintf(stderr, "ptvk render: %s\n", args.error().message.c_str());
-        return 2;
-    }
-    if (args->positional.size() != 1) {
-        std::fprintf(stderr, "usage: ptvk render SCENE.json [-o out.exr|out.png] [--frames N] [--baseline] [--set k=v] [--validate]\n");
-        return 2;
-    }
-    auto r = run_render(*args);
-    if (!r) {
-        std::fprintf(stderr, "ptvk render: %s\n", r.error().message.c_str());
-        return 1;
-    }
-    return *r;
+    return run_subcommand(
+        "render", argc, argv, {"--frames"}, {"--baseline"}, true,
+        "usage: ptvk render SCENE.json [-o out.exr|out.png] [--frames N] [--baseline] [--set k=v] [--validate]\n",
+        run_render);
 }
 
 int cmd_devices(int, char**) {

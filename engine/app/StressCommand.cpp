@@ -55,17 +55,8 @@ Result<int> run_stress(const CommonArgs& a) {
 }  // namespace
 
 int cmd_stress(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {"--filter"}, {});
-    if (!args) {
-        std::fprintf(stderr, "ptvk stress: %s\n", args.error().message.c_str());
-        return 2;
-    }
-    auto r = run_stress(*args);
-    if (!r) {
-        std::fprintf(stderr, "ptvk stress: %s\n", r.error().message.c_str());
-        return 1;
-    }
-    return *r;
+    return run_subcommand("stress", argc, argv, {"--filter"}, {}, false,
+                          "usage: ptvk stress [--filter TEXT] [-o results.json] [--validate]\n", run_stress);
 }
 
 }  // namespace ptvk::app

@@ -80,6 +80,10 @@ struct PtRenderer::Impl {
     vk::Sampler depth_sampler;
     vk::Pipeline opaque_pipeline;
     void record_opaque(VkCommandBuffer cmd);
+    // Begins rendering into the colour target (and `depth`, if any) with
+    // the full-target viewport and scissor, `pipeline` and set 0 bound.
+    void begin_pass(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& colour, const VkRenderingAttachmentInfo* depth,
+                    VkPipeline pipeline);
 
     bool uses(const std::string& r) const { return resources.count(r) != 0; }
     Result<void> build(const TetMesh& mesh, const GltfScene* context);
@@ -104,19 +108,7 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
     ca.loadOp = uses("opaque_depth") ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
     ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     ca.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // premultiplied: the background is composited later
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {color.width(), color.height()}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(color.width()), float(color.height()), 0, 1};
-    VkRect2D sc{{0, 0}, {color.width(), color.height()}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    VkDescriptorSet ds = set->handle();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &ds, 0, nullptr);
+    begin_pass(cmd, ca, nullptr, pipeline);
     if (vertex_input) {
         VkBuffer vb = capture.handle();
         VkDeviceSize offset = 0;
@@ -126,6 +118,24 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
     if (last_draws > 0)
         vkCmdDrawIndexedIndirect(cmd, command_buffer, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
     vkCmdEndRendering(cmd);
+}
+
+void PtRenderer::Impl::begin_pass(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& colour,
+                                  const VkRenderingAttachmentInfo* depth, VkPipeline pipeline) {
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {color.width(), color.height()}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &colour;
+    ri.pDepthAttachment = depth;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(color.width()), float(color.height()), 0, 1};
+    VkRect2D sc{{0, 0}, {color.width(), color.height()}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    VkDescriptorSet ds = set->handle();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &ds, 0, nullptr);
 }
 
 void PtRenderer::Impl::record_opaque(VkCommandBuffer cmd) {
@@ -145,20 +155,7 @@ void PtRenderer::Impl::record_opaque(VkCommandBuffer cmd) {
     da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     da.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {color.width(), color.height()}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    ri.pDepthAttachment = &da;
-    vkCmdBeginRendering(cmd, &ri);
-    VkViewport vp{0, 0, float(color.width()), float(color.height()), 0, 1};
-    VkRect2D sc{{0, 0}, {color.width(), color.height()}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_pipeline);
-    VkDescriptorSet ds = set->handle();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &ds, 0, nullptr);
+    begin_pass(cmd, ca, &da, opaque_pipeline);
     vkCmdBindIndexBuffer(cmd, opaque_indices, 0, VK_INDEX_TYPE_UINT32);
     for (const OpaqueDraw& d : opaque_draws) {
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_ALL, 0, sizeof(d.colour), &d.colour);
