@@ -558,7 +558,7 @@ std::vector<StressCase> stress_cases() {
         // Centroid order is not a visibility order where the notch hides
         // one arm behind the other; small cells keep the misordering local.
         k.bound = 0.05;
-        k.why = "centroid order across the gap: misordered neighbours, alpha_i alpha_j |dC| per pair";
+        k.why = "centroid order across the gap: misordered neighbours, alpha_i alpha_j abs(dC) per pair";
         out.push_back(std::move(k));
     }
     {
@@ -574,7 +574,7 @@ std::vector<StressCase> stress_cases() {
         // No whole-tet order exists: at one crossing the wrong stick is on
         // top, an error of a_i a_j |C_i - C_j| <= 0.45^2 * 1.3.
         k.bound = 0.3;
-        k.why = "one crossing composited in the wrong order: <= a_i a_j |C_i - C_j|";
+        k.why = "one crossing composited in the wrong order: <= a_i a_j abs(C_i - C_j)";
         out.push_back(std::move(k));
     }
     return out;

@@ -136,7 +136,8 @@ void GpuRadixSorter::record(VkCommandBuffer cmd, std::uint32_t n) {
     };
 
     vkCmdFillBuffer(cmd, state_, 0, VK_WHOLE_SIZE, 0);
-    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kReadWrite);
+    // vkCmdFillBuffer is a transfer (copy-stage, for synchronization validation) write.
+    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kReadWrite);
     // Prep reads the raw float keys from b and writes key images and ids to a.
     bind(prep_, *set_ba_);
     vkCmdDispatch(cmd, push.n_pad / sh::RADIX_WG, 1, 1);
