@@ -61,7 +61,7 @@ const char* explore_keys_help() {
            "  right/middle or shift+left drag   pan\n"
            "  scroll                     zoom\n"
            "  c                          switch colouring: average / partial pre-integration\n"
-           "  s                          next sorter: adaptive, bucket, exact, radix\n"
+           "  s                          next sorter: adaptive, bucket, exact, radix, gpu-radix\n"
            "  t                          next transfer-function preset (the scene's first)\n"
            "  + / -                      opacity scale up / down (x1.25)\n"
            "  r                          reset the view to the scene camera\n"
