@@ -231,8 +231,6 @@ std::vector<std::string> sorter_cycle(const std::string& scene_sort) {
     return {"adaptive:" + slabs, "bucket:" + slabs, "exact", "radix", "gpu-radix"};
 }
 
-const char* colouring_name(Colouring c) { return c == Colouring::Average ? "average" : "preintegrated"; }
-
 // The sort the last frame used: the adaptive sorter reports which half ran.
 std::string sort_used(Sorter& s) {
     const std::string name(s.name());

@@ -71,7 +71,7 @@ Result<int> run_render(const CommonArgs& a) {
     j["device"] = device_json(*device);
     j["mesh"] = {{"source", scene.mesh.describe()}, {"vertices", mesh.vertex_count()}, {"tets", mesh.tet_count()}};
     j["size"] = {scene.image.width, scene.image.height};
-    j["colouring"] = scene.render.colouring == Colouring::Average ? "average" : "preintegrated";
+    j["colouring"] = colouring_name(scene.render.colouring);
     j["framebuffer"] = scene.render.framebuffer == FramebufferFormat::Rgba32f ? "rgba32f" : "rgba16f";
     j["frames"] = frames_json;
     j["last_frame"] = frame_json(last, mesh.tet_count());

@@ -182,8 +182,6 @@ void down_z(Scene& s, Projection p = Projection::Orthographic) {
     s.camera.fov_y_deg = 30.0;
 }
 
-const char* colouring_name(Colouring c) { return c == Colouring::Average ? "average" : "preint"; }
-
 std::string sci(double v) {
     char b[32];
     std::snprintf(b, sizeof(b), "%.0e", v);

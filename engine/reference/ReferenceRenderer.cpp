@@ -265,7 +265,9 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
     if (double(opaque.p.size()) * opt.width * opt.height * opt.supersample * opt.supersample > 4e10)
         return Error{"reference: " + std::to_string(opaque.p.size()) +
                      " context triangles are too many for its brute-force opaque test at this size"};
-    const glm::dvec3 view_axis = -glm::dvec3(glm::transpose(glm::dmat3(cam.view))[2]);
+    // Orthographic: every ray looks along -z of the eye; towards the eye is
+    // the view matrix's third row.
+    const glm::dvec3 ortho_to_eye = glm::dvec3(glm::transpose(glm::dmat3(cam.view))[2]);
 
     const std::uint32_t W = opt.width, H = opt.height, S = opt.supersample;
     const std::uint32_t tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
@@ -304,7 +306,7 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
                                 const glm::dvec3 nrm =
                                     glm::normalize((1.0 - bary.x - bary.y) * vn[0] + bary.x * vn[1] + bary.y * vn[2]);
                                 const glm::dvec3 p = ray.origin + t_hit * ray.dir;
-                                const glm::dvec3 to_eye = cam.ortho ? -view_axis : cam.eye - p;
+                                const glm::dvec3 to_eye = cam.ortho ? ortho_to_eye : cam.eye - p;
                                 const double ndl = std::abs(glm::dot(nrm, glm::normalize(to_eye)));
                                 c += (1.0 - c.w) * glm::dvec4(opaque.colour[which] * (0.25 + 0.75 * ndl), 1.0);
                             }

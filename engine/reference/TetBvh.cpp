@@ -49,10 +49,6 @@ struct Task {
 
 }  // namespace
 
-bool tet_is_degenerate(const std::vector<glm::dvec3>& positions, const Tet& t) {
-    return tet_degeneracy(positions, t) != Degeneracy::None;
-}
-
 double TetInterval::lambda(int k, const glm::dvec3& p) const {
     return glm::dot(normal[k], p - anchor[k]) / side[k];
 }
@@ -111,7 +107,7 @@ TetBvh TetBvh::build(const std::vector<glm::dvec3>& positions, const std::vector
     double scale = 0.0;
     for (std::size_t i = 0; i < tets.size(); ++i) {
         const Tet& t = tets[i];
-        if (tet_is_degenerate(positions, t)) {
+        if (tet_degeneracy(positions, t) != Degeneracy::None) {  // the mesh's own test (TetMesh.hpp)
             ++bvh.skipped_;
             continue;
         }

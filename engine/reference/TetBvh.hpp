@@ -82,7 +82,4 @@ private:
 bool ray_tet_interval(const std::vector<glm::dvec3>& positions, const Tet& tet, const glm::dvec3& o,
                       const glm::dvec3& d, TetInterval& out);
 
-// True when the tet has a repeated vertex or |V| <= 1e-12 (longest edge)^3.
-bool tet_is_degenerate(const std::vector<glm::dvec3>& positions, const Tet& tet);
-
 }  // namespace ptvk

@@ -77,6 +77,8 @@ struct CameraDesc {
 };
 
 enum class Colouring { Average, Preintegrated };
+// The scene-file spelling: "average" or "preintegrated".
+const char* colouring_name(Colouring c);
 enum class FramebufferFormat { Rgba32f, Rgba16f };
 
 struct RenderOptions {

@@ -451,6 +451,8 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
     return s;
 }
 
+const char* colouring_name(Colouring c) { return c == Colouring::Average ? "average" : "preintegrated"; }
+
 Result<Scene> load_scene(const std::filesystem::path& path, const SceneLoadOptions& opts) {
     PTVK_TRY(std::string text, read_file_bytes(path));
     std::error_code ec;
