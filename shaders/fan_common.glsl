@@ -8,11 +8,8 @@ layout(set = 0, binding = BIND_TF) uniform sampler1D tf_texture;  // rgb colour,
 layout(set = 0, binding = BIND_PSI) uniform sampler2D psi_texture;  // x = back, y = front
 #endif
 
-layout(location = 0) in vec3 v_front;
-layout(location = 1) in float v_sf;
-layout(location = 2) in vec4 v_back_r;
-layout(location = 3) in float v_sb_r;
-layout(location = 4) flat in uint v_near_tet;
+layout(location = 0) in vec4 v_ray;  // (sf, sb * r, A, r): fan_vertex.glsl
+layout(location = 1) flat in uint v_near_tet;
 #ifndef PT_CONTEXT_DEPTH
 #define PT_CONTEXT_DEPTH 0
 #endif
@@ -25,11 +22,13 @@ layout(set = 0, binding = BIND_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 layout(constant_id = 0) const bool NEAR_PATH = false;
 layout(location = 0) out vec4 out_color;
 
-// Texel centres: texel i holds the TF at u = i / (N - 1).
+// Texel centres: texel i holds the TF at u = i / (N - 1). The coordinate's
+// scale and bias come precomputed (PtFrame.tf_texcoord): llvmpipe pays a
+// full vector division for each one left here. textureLod: one level, so
+// no derivatives are needed for a level of detail.
 vec4 tf_lookup(float s) {
-    const float n = frame.tf_range.w;
     const float u = clamp((s - frame.tf_range.x) * frame.tf_range.y, 0.0, 1.0);
-    vec4 t = texture(tf_texture, (u * (n - 1.0) + 0.5) / n);
+    vec4 t = textureLod(tf_texture, u * frame.tf_texcoord.x + frame.tf_texcoord.y, 0.0);
     t.a *= frame.tf_range.z;  // opacity scale
     return t;
 }
@@ -79,7 +78,6 @@ bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out
     return true;
 }
 
-#if PT_CONTEXT_DEPTH
 // Eye-space depth (distance along the view axis) of a depth-buffer value,
 // from the projection's third row: perspective z_ndc = (P22 z + P32) / -z,
 // orthographic z_ndc = P22 z + P32 (glm's zero-to-one matrices).
@@ -87,35 +85,70 @@ float depth_from_ndc(float z_ndc) {
     const mat4 P = frame.proj;
     return frame.eye_ortho.w > 0.5 ? (P[3][2] - z_ndc) / P[2][2] : P[3][2] / (z_ndc + P[2][2]);
 }
-#endif
 
 void main() {
-    vec3 front = v_front;
-    vec3 back = v_back_r.xyz / v_back_r.w;  // see fan.vert
-    float sb = v_sb_r / v_back_r.w;
-    float sf = v_sf;
-    // Near-plane tets: v_back_r carries the ray direction (fan_vertex.glsl).
-    if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET &&
-        !near_segment(v_near_tet, v_front, normalize(v_back_r.xyz), front, back, sf, sb))
-        discard;
+    // This pixel's ray in eye space, per unit of view depth (PtFrame.pixel_ray).
+    const vec2 ndc = gl_FragCoord.xy * frame.pixel_ray.xy - 1.0;
+    const vec3 ray = vec3((ndc + frame.ray_offset.xy) * frame.ray_offset.zw, -1.0);
+    // One division for both ratios below (1 / (r * gl_FragCoord.w)).
+    const float inv_rw = 1.0 / (v_ray.w * gl_FragCoord.w);
+    float sf = v_ray.x;
+    float sb = v_ray.y * inv_rw * gl_FragCoord.w;  // (sb * r) / r, see fan_vertex.glsl
+    // The front surface's view depth, and the segment's extent in view
+    // depth: z_b - z_f = A / (r * gl_FragCoord.w), gl_FragCoord.w = 1 / w.
+    // A is >= 0 at every vertex, but a pixel the rasteriser covers (after
+    // its 1/256-pixel vertex snap) may lie a hair outside the triangle's
+    // float plane, where A extrapolates below 0 across a silhouette edge.
+    // There the segment belongs to the cell beyond that edge, whose
+    // thickness also starts at 0 on it: the mirror image, |A|, is the
+    // first-order estimate, where a clamp at 0 would lose that cell's share
+    // and a negative length would make alpha negative (the stress suite's
+    // "preint tau" cases).
+    float z_front = frame.eye_ortho.w > 0.5 ? depth_from_ndc(gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
+    float dz = abs(v_ray.z) * inv_rw;
+    float l = dz * length(ray);  // world units: the view is rigid
+    if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET) {
+        // Near-plane tets: the ray from this pixel's point on the near
+        // plane. Its direction is rotated from eye space, never taken as
+        // the near-plane point minus the eye, which cancels catastrophically
+        // when the near plane is close (the stress suite's "inside, near
+        // plane 1e-7"); the view is rigid, so its inverse rotation is the
+        // transpose.
+        const mat3 to_world = transpose(mat3(frame.view));
+        const float zn = frame.clip_planes.x;
+        vec3 origin, dir;
+        if (frame.eye_ortho.w > 0.5) {
+            const mat4 P = frame.proj;
+            const vec3 e = vec3((ndc.x - P[3][0]) / P[0][0], (ndc.y - P[3][1]) / P[1][1], -zn);
+            origin = to_world * (e - frame.view[3].xyz);
+            dir = to_world * vec3(0.0, 0.0, -1.0);
+        } else {
+            dir = to_world * ray;
+            origin = frame.eye_ortho.xyz + zn * dir;
+            dir = normalize(dir);
+        }
+        vec3 xf, xb;
+        if (!near_segment(v_near_tet, origin, dir, xf, xb, sf, sb)) discard;
+        l = distance(xb, xf);
+        z_front = -(frame.view * vec4(xf, 1.0)).z;
+        dz = -(frame.view * vec4(xb, 1.0)).z - z_front;
+    }
 #if PT_CONTEXT_DEPTH
     // An opaque surface on this pixel's ray cuts the segment where it lies
     // (issue 8: per fragment, never whole tets): nothing behind it counts.
-    // front, back and the surface point are on one ray from the eye, so
-    // their eye-space depths order them and interpolate linearly along it.
+    // Front, back and the surface are on one ray, so their view depths
+    // order them and the length and scalar are linear in view depth.
     const float z = texelFetch(opaque_depth, ivec2(gl_FragCoord.xy), 0).r;
     if (z < 1.0) {
         const float d_surface = depth_from_ndc(z);
-        const float d_front = -(frame.view * vec4(front, 1.0)).z, d_back = -(frame.view * vec4(back, 1.0)).z;
-        if (d_surface <= d_front) discard;
-        if (d_surface < d_back) {
-            const float u = (d_surface - d_front) / (d_back - d_front);
-            back = mix(front, back, u);
+        if (d_surface <= z_front) discard;
+        if (d_surface < z_front + dz) {
+            const float u = (d_surface - z_front) / dz;
+            l *= u;
             sb = mix(sf, sb, u);
         }
     }
 #endif
-    const float l = distance(back, front);  // world units: the view is rigid
 #if PT_PREINTEGRATED
     // Partial pre-integration (Moreland & Angel 2004): colour and tau linear
     // along the segment, Psi(a, b) from the table indexed by gamma = x/(1+x).

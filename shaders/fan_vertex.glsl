@@ -10,34 +10,39 @@
 //
 // Exact perspective: the rasterised triangle is the FRONT surface, so its
 // attributes interpolate exactly with the ordinary perspective correction.
-// The BACK surface is another plane through the same screen triangle; its
-// attributes are sent multiplied by r = w_front / w_back together with r
+// The BACK surface is another plane through the same screen triangle; an
+// attribute B of it is sent as B * r with r = w_front / w_back, and r
 // itself, and their ratio in the fragment is exactly the back surface's
 // perspective-correct value: sum(l_i B_i r_i / w_i) / sum(l_i r_i / w_i)
 // = sum(l_i B_i / wb_i) / sum(l_i / wb_i). (The direct way, noperspective
 // B / w_back and 1 / w_back, is broken by lavapipe's clipper, which
 // mis-interpolates noperspective attributes of clipped triangles.)
+//
+// The thickness travels as one scalar, A = (z_back - z_front) / w_back with
+// z the view depth: interpolated, it is 1 - z_f / z_b under perspective and
+// z_b - z_f under orthographic projection, so the fragment recovers
+// z_b - z_f = A / (r * gl_FragCoord.w) in both, and the segment length from
+// the pixel's ray (fan_common.glsl). A vertex's z_b - z_f comes from the
+// world-space difference of its two points, so a thin vertex sends exactly
+// 0 and the thickness keeps its relative precision however thin the tet:
+// interpolating the two points and taking their distance loses eps * |x|
+// to cancellation (the stress suite's 1e-6 sliver: error 0.023 before,
+// 0.002 now). One vec4 of interpolants (sf, sb * r, A, r) replaces nine
+// floats; on lavapipe that measured the same speed.
 #extension GL_GOOGLE_include_directive : require
 #include "pt_common.glsl"
 
 layout(set = 0, binding = BIND_GEOM, rgba32f) readonly uniform image2D geom_image;
 layout(std430, set = 0, binding = BIND_ORDER) readonly buffer Order { uint order[]; };
 
-layout(location = 0) out vec3 v_front;            // recentred world position, front surface
-layout(location = 1) out float v_sf;              // scalar on the front surface
-layout(location = 2) out vec4 v_back_r;          // (back position * r, r), r = w_front / w_back
-layout(location = 3) out float v_sb_r;            // back scalar * r
-layout(location = 4) flat out uint v_near_tet;    // class 5: the tet to ray-cast, else PT_NO_NEAR_TET
+layout(location = 0) out vec4 v_ray;             // (sf, sb * r, A, r), see above
+layout(location = 1) flat out uint v_near_tet;    // class 5: the tet to ray-cast, else PT_NO_NEAR_TET
 layout(constant_id = 0) const bool NEAR_PATH = false;  // see fan_common.glsl
 #if PT_CAPTURE
 // Raster-only baseline (benchmarks): record every fan vertex's clip position
 // so the same triangles can be redrawn with trivial shaders.
 layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 captured[]; };
 #endif
-
-float eye_distance(vec3 x) {
-    return frame.eye_ortho.w > 0.5 ? -(frame.view * vec4(x, 1.0)).z : distance(x, frame.eye_ortho.xyz);
-}
 
 // Class 5 (a vertex in front of the near plane): slot 0..3 is a corner of
 // the screen rectangle bounding the tet's part beyond the near plane, placed
@@ -72,23 +77,9 @@ void near_plane_corner(uint tet, uint slot) {
     hi = clamp(hi, vec2(-1.0), vec2(1.0));
     if (!any || hi.x <= lo.x || hi.y <= lo.y) lo = hi = vec2(2.0);  // nothing beyond the near plane
     const vec2 corner = vec2(slot == 1u || slot == 2u ? hi.x : lo.x, slot >= 2u ? hi.y : lo.y);
-    // The eye-space point on the near plane under this corner.
-    const mat4 P = frame.proj;
-    vec3 e;
-    if (frame.eye_ortho.w > 0.5) e = vec3((corner.x - P[3][0]) / P[0][0], (corner.y - P[3][1]) / P[1][1], zn);
-    else e = vec3(corner.x * -zn / P[0][0], corner.y * -zn / P[1][1], zn);
     gl_Position = vec4(corner, 0.0, 1.0);
-    v_front = (inverse(frame.view) * vec4(e, 1.0)).xyz;
-    v_sf = 0.0;
-    // The ray direction travels separately (in v_back_r, unused by this
-    // path): from the interpolated near-plane point minus the eye it would
-    // cancel catastrophically when the near plane is close (1e-7 of the
-    // scene: the stress suite's "inside, near plane 1e-7"). In eye space it
-    // is (x / P00, y / P11, -1), linear on screen, so it interpolates
-    // exactly; the view is rigid, so its inverse rotation is the transpose.
-    const vec3 d_eye = frame.eye_ortho.w > 0.5 ? vec3(0.0, 0.0, -1.0) : vec3(corner.x / P[0][0], corner.y / P[1][1], -1.0);
-    v_back_r = vec4(transpose(mat3(frame.view)) * d_eye, 1.0);
-    v_sb_r = 0.0;
+    // The fragment stage rebuilds each pixel's ray from gl_FragCoord.
+    v_ray = vec4(0.0, 0.0, 0.0, 1.0);
     v_near_tet = tet;
 }
 
@@ -134,15 +125,17 @@ void main() {
     }
     const vec3 X0 = w0.x * A + w0.y * B + w0.z * C + w0.w * D;
     const vec3 X1 = w1.x * A + w1.y * B + w1.z * C + w1.w * D;
-    const bool first_is_front = eye_distance(X0) <= eye_distance(X1);
+    // View depth of X1 minus X0. Both lie on one ray from the eye (or one
+    // view line), so its sign orders them front to back.
+    const vec3 dX = X1 - X0;
+    const float dz = -(frame.view[0][2] * dX.x + frame.view[1][2] * dX.y + frame.view[2][2] * dX.z);
+    const bool first_is_front = dz >= 0.0;
     const vec3 front = first_is_front ? X0 : X1, back = first_is_front ? X1 : X0;
     const float sf = dot(first_is_front ? w0 : w1, S), sb = dot(first_is_front ? w1 : w0, S);
     gl_Position = frame.view_proj * vec4(front, 1.0);
-    const float r = gl_Position.w / clip_w(back);
-    v_front = front;
-    v_sf = sf;
-    v_back_r = vec4(back * r, r);
-    v_sb_r = sb * r;
+    const float inv_wb = 1.0 / clip_w(back);
+    const float r = gl_Position.w * inv_wb;
+    v_ray = vec4(sf, sb * r, abs(dz) * inv_wb, r);
 #if PT_CAPTURE
     captured[vid] = gl_Position;
 #endif

@@ -11,4 +11,7 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     uint psi_size;
     vec4 clip_planes;
     mat4 view_proj;
+    vec4 pixel_ray;
+    vec4 ray_offset;
+    vec4 tf_texcoord;
 } frame;

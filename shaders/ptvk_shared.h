@@ -144,6 +144,12 @@ struct PtFrame {
     uint psi_size;
     vec4 clip_planes;   // x = near, y = far (eye-space distances)
     mat4 view_proj;     // proj * view, so a vertex costs one transform
+    // The eye-space ray through a pixel, for the fan fragments (see
+    // fan_common.glsl): ndc = gl_FragCoord.xy * pixel_ray.xy - 1, and the
+    // ray per unit of view depth is ((ndc + ray_offset.xy) * ray_offset.zw, -1).
+    vec4 pixel_ray;     // xy = 2 / framebuffer size, zw unused
+    vec4 ray_offset;    // xy = (P20, P21), zw = (1/P00, 1/P11) or 0 if orthographic
+    vec4 tf_texcoord;   // TF texture coordinate of u in [0, 1]: u * x + y, texel centres (x = (n-1)/n, y = 0.5/n)
 };
 
 #ifdef __cplusplus

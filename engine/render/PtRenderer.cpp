@@ -604,11 +604,16 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     const auto tf = m.scene.tf;
     f.tf_range = {float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale),
                   float(tf.resolution)};
+    f.tf_texcoord = {float(double(tf.resolution - 1) / tf.resolution), float(0.5 / tf.resolution), 0.0f, 0.0f};
     f.tet_count = m.tet_count;
     f.grid_width = m.grid_w;
     f.visible_count = 0;
     f.psi_size = m.scene.render.psi_size;
     f.clip_planes = {float(cam.near_plane), float(cam.far_plane), 0.0f, 0.0f};
+    f.pixel_ray = {float(2.0 / m.scene.image.width), float(2.0 / m.scene.image.height), 0.0f, 0.0f};
+    if (!cam.ortho)
+        f.ray_offset = {float(cam.proj[2][0]), float(cam.proj[2][1]), float(1.0 / cam.proj[0][0]),
+                        float(1.0 / cam.proj[1][1])};
     m.frame.write(&f, sizeof(f));
 
     // ---- submit 1: classify, then copy the keys out.
