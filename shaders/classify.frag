@@ -46,7 +46,7 @@ void main() {
         p[i] = clip[i].xy / clip[i].w;
     }
     const vec3 center = 0.25 * (P[0] + P[1] + P[2] + P[3]);
-    const float key = frame.eye_ortho.w > 0.5 ? -(frame.view * vec4(center, 1.0)).z : distance(center, frame.eye_ortho.xyz);
+    const float key = frame.eye_ortho.w > 0.5 ? view_depth(center) : distance(center, frame.eye_ortho.xyz);
     if (behind) {
         imageStore(geom_image, texel, vec4(0.0, 0.0, 0.0, uintBitsToFloat(5u | (4u << PT_FAN_SHIFT))));
         imageStore(key_image, texel, vec4(key));

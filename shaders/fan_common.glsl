@@ -130,8 +130,8 @@ void main() {
         vec3 xf, xb;
         if (!near_segment(v_near_tet, origin, dir, xf, xb, sf, sb)) discard;
         l = distance(xb, xf);
-        z_front = -(frame.view * vec4(xf, 1.0)).z;
-        dz = -(frame.view * vec4(xb, 1.0)).z - z_front;
+        z_front = view_depth(xf);
+        dz = view_depth(xb) - z_front;
     }
 #if PT_CONTEXT_DEPTH
     // An opaque surface on this pixel's ray cuts the segment where it lies

@@ -8,6 +8,9 @@ layout(std430, set = 0, binding = BIND_TETS) readonly buffer Tets { uvec4 tets[]
 #define PT_FRAME_BINDING BIND_FRAME
 #include "pt_frame.glsl"
 
+// View depth of a point: its distance in front of the eye along the view axis.
+float view_depth(vec3 x) { return -(frame.view * vec4(x, 1.0)).z; }
+
 // Clip w of a point: the last row of view_proj.
 float clip_w(vec3 x) {
     const mat4 m = frame.view_proj;

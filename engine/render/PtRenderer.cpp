@@ -602,8 +602,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     put(f.view_proj, cam.proj * cam.view);
     f.eye_ortho = {float(cam.eye.x), float(cam.eye.y), float(cam.eye.z), cam.ortho ? 1.0f : 0.0f};
     const auto tf = m.scene.tf;
-    f.tf_range = {float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale),
-                  float(tf.resolution)};
+    f.tf_range = {float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale), 0.0f};
     f.tf_texcoord = {float(double(tf.resolution - 1) / tf.resolution), float(0.5 / tf.resolution), 0.0f, 0.0f};
     f.tet_count = m.tet_count;
     f.grid_width = m.grid_w;
