@@ -27,8 +27,7 @@ layout(location = 0) out vec4 out_color;
 // full vector division for each one left here. textureLod: one level, so
 // no derivatives are needed for a level of detail.
 vec4 tf_lookup(float s) {
-    const float u = clamp((s - frame.tf_range.x) * frame.tf_range.y, 0.0, 1.0);
-    vec4 t = textureLod(tf_texture, u * frame.tf_texcoord.x + frame.tf_texcoord.y, 0.0);
+    vec4 t = textureLod(tf_texture, tf_u(s) * frame.tf_texcoord.x + frame.tf_texcoord.y, 0.0);
     t.a *= frame.tf_range.z;  // opacity scale
     return t;
 }

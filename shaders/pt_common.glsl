@@ -19,6 +19,10 @@ float clip_w(vec3 x) {
 
 vec3 vertex_position(uint v) { return vertices[v].xyz; }
 
+// A scalar as the TF's normalised coordinate u in [0, 1]; the TF texture
+// is read at texel coordinate u * (N - 1) (engine/scene/TfTexels.hpp).
+float tf_u(float s) { return clamp((s - frame.tf_range.x) * frame.tf_range.y, 0.0, 1.0); }
+
 ivec2 tet_texel(uint tet) { return ivec2(int(tet % frame.grid_width), int(tet / frame.grid_width)); }
 
 uint case_class(uint word) { return word & PT_CLASS_MASK; }

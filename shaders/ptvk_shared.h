@@ -85,8 +85,19 @@ PTVK_CONST uint BIND_PSI = 7u;         // combined sampler: 2D R32F psi table
 PTVK_CONST uint BIND_ORDER = 8u;       // storage buffer: sorted visible tet ids
 PTVK_CONST uint BIND_FRAME = 10u;      // uniform buffer: PtFrame
 PTVK_CONST uint BIND_CAPTURE = 12u;    // storage buffer: vec4 clip position per fan vertex id (raster baseline only)
-PTVK_CONST uint BIND_COUNTERS = 11u;   // storage buffer: uint[8], tets per class (0 = discarded, 5 = near plane)
+PTVK_CONST uint BIND_COUNTERS = 11u;   // storage buffer: uint[8], tets per class (0 = discarded, 5 = near plane, 6 = transparent)
+// The TF's zero-opacity runs (engine/scene/TfTexels.hpp): uint[N + 1]
+// prefix counts of the TF texels with tau > 0. Read by the classification
+// to leave out transparent tets; rewritten with the TF, never with the mesh.
+PTVK_CONST uint BIND_TF_OPAQUE = 15u;
+// The indexed fan draw (render.draw = "indexed", fan_indexed.vert): the
+// classification writes each tet's thick vertex, 2 vec4 (clip position of
+// the front point; the interpolants (sf, sb * r, A, r) of fan_vertex.glsl),
+// and its case word, which the CPU reads to build the frame's index stream.
+PTVK_CONST uint BIND_THICK = 16u;       // storage buffer: vec4[2 * tets]
+PTVK_CONST uint BIND_CASE_WORDS = 17u;  // storage buffer: uint per tet (host-visible)
 PTVK_CONST uint PT_COUNTER_SLOTS = 8u;
+PTVK_CONST uint PT_COUNTER_TRANSPARENT = 6u;  // tets left out: scalar interval inside a zero-opacity run
 
 // ---------------------------------------------------------------- GPU radix sort
 // Set 0 of the radix-sort compute pipelines (their own layout; see
@@ -150,6 +161,9 @@ struct PtFrame {
     vec4 pixel_ray;     // xy = 2 / framebuffer size, zw unused
     vec4 ray_offset;    // xy = (P20, P21), zw = (1/P00, 1/P11) or 0 if orthographic
     vec4 tf_texcoord;   // TF texture coordinate of u in [0, 1]: u * x + y, texel centres (x = (n-1)/n, y = 0.5/n)
+    vec4 tf_cull;       // x = TF texels - 1, y = 1 if transparent tets are left out, z = margin in texels, w unused
+    uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
+    uint frame_pad0, frame_pad1, frame_pad2;
 };
 
 #ifdef __cplusplus

@@ -85,8 +85,9 @@ Result<int> run_render(const CommonArgs& a) {
 
     if (!a.quiet) {
         std::printf("device: %s (%s)\n", device->info().name.c_str(), device->info().driver_info.c_str());
-        std::printf("mesh: %zu tets, %u visible, %u discarded, %u near-plane\n", mesh.tet_count(), last.visible,
-                    last.per_class[0], last.per_class[5]);
+        std::printf("mesh: %zu tets, %u visible, %u discarded, %u transparent, %u near-plane; %s draw\n",
+                    mesh.tet_count(), last.visible, last.per_class[0], last.per_class[6], last.per_class[5],
+                    last.draw_path.c_str());
         std::printf("frame: %.2f ms (classify %.2f, sort %.2f, draw %.2f) = %.2f M tets/s\n", last.total_ms,
                     last.classify_submit_ms, last.sort_ms, last.draw_ms, double(mesh.tet_count()) / (last.total_ms * 1e3));
         std::printf("device bytes per tet: %.1f\n", j["memory"]["bytes_per_tet"].get<double>());

@@ -1,11 +1,13 @@
 #include "render/PtRenderer.hpp"
 
 #include "pt/CaseTable.hpp"
+#include "pt/FanIndexStream.hpp"
 #include "pt/PsiTable.hpp"
 #include "pt/SharedLayout.hpp"
 #include "pt/Sorter.hpp"
 #include "render/GpuRadixSorter.hpp"
 #include "scene/GltfScene.hpp"
+#include "scene/TfTexels.hpp"
 #include "vk/Buffer.hpp"
 #include "vk/Check.hpp"
 #include "vk/Commands.hpp"
@@ -43,6 +45,15 @@ struct PtRenderer::Impl {
 
     // Resources (created only when a selected pass declares them).
     vk::Buffer vertices, tets, cases, frame, counters, key_readback, order, commands, fan_indices;
+    // The TF's zero-opacity runs (classification: transparent tets).
+    vk::Buffer tf_opaque;
+    // The indexed draw (render.draw = "indexed"): thick vertices and case
+    // words from the classification, the frame's index stream from the CPU.
+    bool indexed = false;
+    vk::Buffer thick, case_words, index_stream;
+    std::vector<std::uint32_t> case_host;
+    std::vector<Tet> tets_host;  // as uploaded (degenerate tets collapsed)
+    std::uint32_t vertex_count = 0, index_count = 0;
     vk::Image geom, key, tf_texture, psi_texture, color;
     vk::Buffer color_readback;
     vk::Sampler sampler;
@@ -114,9 +125,14 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     }
-    vkCmdBindIndexBuffer(cmd, fan_indices, 0, VK_INDEX_TYPE_UINT16);
-    if (last_draws > 0)
-        vkCmdDrawIndexedIndirect(cmd, command_buffer, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
+    if (indexed) {
+        vkCmdBindIndexBuffer(cmd, index_stream, 0, VK_INDEX_TYPE_UINT32);
+        if (index_count > 0) vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
+    } else {
+        vkCmdBindIndexBuffer(cmd, fan_indices, 0, VK_INDEX_TYPE_UINT16);
+        if (last_draws > 0)
+            vkCmdDrawIndexedIndirect(cmd, command_buffer, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
+    }
     vkCmdEndRendering(cmd);
 }
 
@@ -179,7 +195,7 @@ Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
     d.name = std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (context ? "_context" : "") +
              (near_path ? "_near" : "");
     d.layout = layout;
-    d.vertex_shader = "fan.vert";
+    d.vertex_shader = indexed ? "fan_indexed.vert" : "fan.vert";
     d.fragment_shader = std::string(preint ? "fan_preint" : "fan_average") + (context ? "_context" : "") + ".frag";
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
@@ -214,20 +230,8 @@ Result<void> PtRenderer::Impl::upload_image(vk::Image& image, const void* data, 
 }
 
 Result<void> PtRenderer::Impl::upload_tf(const TransferFunction& tf_in) {
-    const TransferFunction tf = tf_in.resolved(scalar_lo, scalar_hi);
-    const std::uint32_t n = tf.resolution;
-    std::vector<float> texels(std::size_t(n) * 4);
-    for (std::uint32_t i = 0; i < n; ++i) {
-        // Texel i holds the TF at u = i / (n - 1) (see fan_common.glsl).
-        const double s = scalar_lo + (scalar_hi - scalar_lo) * double(i) / double(n - 1);
-        const glm::dvec3 c = tf.color_at(s);
-        texels[4 * i + 0] = static_cast<float>(c.r);
-        texels[4 * i + 1] = static_cast<float>(c.g);
-        texels[4 * i + 2] = static_cast<float>(c.b);
-        // tau without the opacity scale: the scale is a uniform, so the
-        // explorer can change it without a re-upload.
-        texels[4 * i + 3] = static_cast<float>(tf.tau_at(s) / std::max(tf.opacity_scale, 1e-300));
-    }
+    const TfTexels t = sample_tf_texels(tf_in, scalar_lo, scalar_hi);
+    const std::uint32_t n = t.count();
     if (!tf_texture.handle() || tf_texture.width() != n) {
         PTVK_TRY(tf_texture, vk::Image::create(*device,
                                                {VK_IMAGE_TYPE_1D, VK_FORMAT_R32G32B32A32_SFLOAT, n, 1,
@@ -235,19 +239,38 @@ Result<void> PtRenderer::Impl::upload_tf(const TransferFunction& tf_in) {
                                                "transfer_function"));
         if (set) set->write_sampled_image(sh::BIND_TF, tf_texture.view(), sampler);
     }
+    // The zero-opacity runs of exactly these texels, for the classification.
+    const VkDeviceSize runs_bytes = t.opaque_prefix.size() * 4;
+    if (!tf_opaque.handle() || tf_opaque.size() != runs_bytes) {
+        // The previous frame's classification may still read the old buffer.
+        if (tf_opaque.handle()) device->wait_idle();
+        PTVK_TRY(tf_opaque, vk::Buffer::create(*device, runs_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                               vk::MemoryUse::Upload, "transfer_function"));
+        if (set) set->write_buffer(sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tf_opaque);
+    }
+    tf_opaque.write(t.opaque_prefix.data(), runs_bytes);
     scene.tf = tf_in;
-    return upload_image(tf_texture, texels.data(), texels.size() * sizeof(float), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    return upload_image(tf_texture, t.rgba.data(), t.rgba.size() * sizeof(float), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
 Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* context) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
     const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
+    // The device sort builds its draw commands on the device: it pulls.
+    indexed = scene.render.draw == DrawPath::Indexed && !gpu_sort;
     // The pass graph of this scene. Resource names are what the passes
     // declare; nothing outside their union is created. With the device sort
     // the keys never leave the device: no readback, no CPU sort.
-    passes = {{"classify", {"mesh", "cases", "frame"}, {"geom", "key", "counters"}}};
+    passes = {{"classify", {"mesh", "cases", "frame", "tf_opaque"}, {"geom", "key", "counters"}}};
+    if (indexed) {
+        passes.back().writes.push_back("thick");
+        passes.back().writes.push_back("case_words");
+    }
     if (gpu_sort) {
         passes.push_back({"sort_gpu_radix", {"key"}, {"radix_buffers", "order", "draw_command"}});
+    } else if (indexed) {
+        passes.push_back({"readback_keys", {"key"}, {"key_readback"}});
+        passes.push_back({"sort_cpu", {"key_readback", "case_words"}, {"index_stream"}});
     } else {
         passes.push_back({"readback_keys", {"key"}, {"key_readback"}});
         passes.push_back({"sort_cpu", {"key_readback"}, {"order", "draw_command"}});
@@ -256,15 +279,19 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     // its depth per fragment.
     const bool opaque = context && !context->meshes.empty();
     if (opaque) passes.push_back({"opaque_context", {"context_mesh", "frame"}, {"color", "opaque_depth"}});
-    passes.push_back(
-        {preint ? "draw_fans_preintegrated" : "draw_fans_average",
-         preint ? std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf", "psi"}
-                : std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame", "tf"},
-         {"color"}});
+    // What the fan draw's vertex stage reads: the index stream over the
+    // precomputed vertices, or the order, the classification and the mesh.
+    const std::vector<std::string> fan_inputs =
+        indexed ? std::vector<std::string>{"index_stream", "thick", "mesh", "frame"}
+                : std::vector<std::string>{"draw_command", "order", "mesh", "geom", "frame"};
+    passes.push_back({std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (indexed ? "_indexed" : ""),
+                      fan_inputs, {"color"}});
+    passes.back().reads.push_back("tf");
+    if (preint) passes.back().reads.push_back("psi");
     if (opaque) passes.back().reads.push_back("opaque_depth");
     if (scene.render.raster_baseline) {
-        passes.push_back({"capture_fans", {"draw_command", "order", "mesh", "geom", "frame"}, {"capture"}});
-        passes.push_back({"raster_baseline", {"capture", "draw_command"}, {"color"}});
+        passes.push_back({"capture_fans", fan_inputs, {"capture"}});
+        passes.push_back({"raster_baseline", {"capture", indexed ? "index_stream" : "draw_command"}, {"color"}});
     }
     for (const auto& p : passes) {
         resources.insert(p.reads.begin(), p.reads.end());
@@ -289,6 +316,17 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                      " vertices) needs storage buffers larger than the " + std::to_string(max_range) +
                      "-byte maxStorageBufferRange of '" + device->info().name + "'"};
     origin = mesh.bounds().center();
+    vertex_count = static_cast<std::uint32_t>(mesh.vertex_count());
+    if (indexed) {
+        // Vertex ids of the index stream: V mesh vertices, T thick vertices
+        // and 4 T near-plane corners (fan_indexed_vertex.glsl).
+        const std::uint64_t ids = std::uint64_t(vertex_count) + 5ull * tet_count;
+        if (ids > device->limits().maxDrawIndexedIndexValue)
+            return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(vertex_count) +
+                         " vertices) needs " + std::to_string(ids) + " vertex ids in the indexed fan draw, more than the " +
+                         std::to_string(device->limits().maxDrawIndexedIndexValue) + " '" + device->info().name +
+                         "' allows; use render.draw = \"pull\""};
+    }
     const auto domain = tf_domain(mesh.scalar_range());
     scalar_lo = domain[0];
     scalar_hi = domain[1];
@@ -335,6 +373,8 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         for (Tet& t : device_tets)
             if (tet_degeneracy(mesh.positions, t) != Degeneracy::None) t = {t[0], t[0], t[0], t[0]};
         PTVK_CHECK_OK(upload_buffer(tets, device_tets.data(), device_tets.size() * sizeof(Tet), ssbo, "mesh"));
+        // The indexed draw's CPU half names the tets' vertices in its stream.
+        if (indexed) tets_host = std::move(device_tets);
     }
     {
         const auto table = build_case_table();
@@ -362,6 +402,16 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         sorter = std::move(gs);
         order_buffer = gpu_sorter->order();
         command_buffer = gpu_sorter->commands();
+    } else if (indexed) {
+        PTVK_TRY(key_readback, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4,
+                                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "sort"));
+        PTVK_TRY(thick, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 32, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                           vk::MemoryUse::DeviceLocal, "classify"));
+        PTVK_TRY(case_words, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                vk::MemoryUse::Readback, "classify"));
+        PTVK_TRY(index_stream, vk::Buffer::create(*device, VkDeviceSize(tet_count) * kFanIndicesPerTet * 4,
+                                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
+        case_host.resize(tet_count);
     } else {
         PTVK_TRY(key_readback, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4,
                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "sort"));
@@ -373,9 +423,9 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         order_buffer = order;
         command_buffer = commands;
     }
-    // Indexed indirect draws, one per chunk of PT_FAN_CHUNK tets, all
-    // replaying one static uint16 index pattern (see fan.vert).
-    {
+    // Pulled fans: indexed indirect draws, one per chunk of PT_FAN_CHUNK
+    // tets, all replaying one static uint16 index pattern (see fan.vert).
+    if (!indexed) {
         const std::uint32_t pattern_tets = std::min(tet_count, sh::PT_FAN_CHUNK);
         std::vector<std::uint16_t> idx;
         idx.reserve(std::size_t(pattern_tets) * sh::PT_FAN_INDICES);
@@ -442,9 +492,14 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                 {sh::BIND_GEOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all},
                 {sh::BIND_KEY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all},
                 {sh::BIND_TF, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all},
-                {sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
+                {sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
                 {sh::BIND_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
                 {sh::BIND_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all}};
+    if (uses("order")) bindings.push_back({sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+    if (uses("thick")) {
+        bindings.push_back({sh::BIND_THICK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+        bindings.push_back({sh::BIND_CASE_WORDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+    }
     if (uses("psi")) bindings.push_back({sh::BIND_PSI, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all});
     if (uses("capture")) bindings.push_back({sh::BIND_CAPTURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
     if (opaque) {
@@ -475,9 +530,18 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     set->write_buffer(sh::BIND_CASES, ub, cases);
     set->write_buffer(sh::BIND_FRAME, ub, frame);
     set->write_buffer(sh::BIND_COUNTERS, sb, counters);
-    set->write_buffer(sh::BIND_ORDER, sb, order_buffer);
+    if (uses("order")) set->write_buffer(sh::BIND_ORDER, sb, order_buffer);
+    if (uses("thick")) {
+        set->write_buffer(sh::BIND_THICK, sb, thick);
+        set->write_buffer(sh::BIND_CASE_WORDS, sb, case_words);
+    }
+    set->write_buffer(sh::BIND_TF_OPAQUE, sb, tf_opaque);
     if (uses("capture")) {
-        PTVK_TRY(capture, vk::Buffer::create(*device, VkDeviceSize(tet_count) * sh::PT_FAN_SLOTS * 16,
+        // One clip position per vertex id of the draw (fan slots, or the
+        // indexed draw's mesh, thick and near-plane ids).
+        const VkDeviceSize ids = indexed ? VkDeviceSize(vertex_count) + 5ull * tet_count
+                                         : VkDeviceSize(tet_count) * sh::PT_FAN_SLOTS;
+        PTVK_TRY(capture, vk::Buffer::create(*device, ids * 16,
                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                              vk::MemoryUse::DeviceLocal, "baseline"));
         set->write_buffer(sh::BIND_CAPTURE, sb, capture);
@@ -498,11 +562,15 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         d.name = "classify";
         d.layout = layout;
         d.vertex_shader = "classify.vert";
-        d.fragment_shader = "classify.frag";
+        d.fragment_shader = indexed ? "classify_thick.frag" : "classify.frag";
         float tol = static_cast<float>(scene.render.zero_tolerance);
         std::uint32_t bits;
         std::memcpy(&bits, &tol, 4);
-        d.fragment_spec.values = {bits};
+        // Per-subgroup class counts where fragment subgroups have ballots.
+        const auto& di = device->info();
+        const bool subgroup_counts = (di.subgroup_stages & VK_SHADER_STAGE_FRAGMENT_BIT) &&
+                                     (di.subgroup_ops & VK_SUBGROUP_FEATURE_BALLOT_BIT);
+        d.fragment_spec.values = {bits, subgroup_counts ? 1u : 0u};
         PTVK_TRY(classify_pipeline, vk::create_graphics_pipeline(*device, d));
     }
     PTVK_TRY(draw_pipeline, make_draw_pipeline(false));
@@ -525,7 +593,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         vk::GraphicsPipelineDesc d;
         d.name = "capture_fans";
         d.layout = layout;
-        d.vertex_shader = "fan_capture.vert";
+        d.vertex_shader = indexed ? "fan_indexed_capture.vert" : "fan_capture.vert";
         d.fragment_shader = preint ? "fan_preint.frag" : "fan_average.frag";
         d.vertex_spec.values = {1u};  // NEAR_PATH: capture whatever the frame had
         d.fragment_spec.values = {1u};
@@ -571,6 +639,17 @@ Result<void> PtRenderer::Impl::sort_on_cpu(FrameStats& st, shared::PtFrame& f, s
     st.sorter = std::string(sorter->name());
     st.visible = static_cast<std::uint32_t>(order_host.size());
     t0 = Clock::now();
+    if (indexed) {
+        // The frame's triangles in draw order (FanIndexStream.hpp).
+        case_words.read(case_host.data(), VkDeviceSize(tet_count) * 4);
+        auto* out = static_cast<std::uint32_t*>(index_stream.mapped());
+        index_count = write_fan_indices(order_host, case_host.data(), tets_host, vertex_count, out);
+        index_stream.flush();
+        f.visible_count = st.visible;
+        frame.write(&f, sizeof(f));
+        st.upload_ms = ms_since(t0);
+        return success();
+    }
     if (!order_host.empty()) order.write(order_host.data(), order_host.size() * 4);
     draws = 0;
     for (std::uint32_t first = 0; first < st.visible; first += sh::PT_FAN_CHUNK, ++draws) {
@@ -604,6 +683,9 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     const auto tf = m.scene.tf;
     f.tf_range = {float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale), 0.0f};
     f.tf_texcoord = {float(double(tf.resolution - 1) / tf.resolution), float(0.5 / tf.resolution), 0.0f, 0.0f};
+    // Transparent tets: a margin of one texel (classify_common.glsl).
+    f.tf_cull = {float(tf.resolution - 1), m.scene.render.cull_transparent ? 1.0f : 0.0f, 1.0f, 0.0f};
+    f.vertex_count = m.vertex_count;
     f.tet_count = m.tet_count;
     f.grid_width = m.grid_w;
     f.visible_count = 0;
@@ -717,6 +799,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
     st.draw_submit_ms = submit2;
     st.total_ms = ms_since(t_frame);
+    st.draw_path = m.indexed ? "indexed" : "pull";
     m.color_valid = true;
     return st;
 }

@@ -34,8 +34,12 @@ struct FrameStats {
     double draw_submit_ms = 0;  // CPU clock: draw submit and wait
     double total_ms = 0;      // CPU wall clock of the whole frame
     std::uint32_t visible = 0;
-    std::array<std::uint32_t, 8> per_class{};  // [0] discarded, [1..4] classes, [5] near plane
+    // [0] discarded (degenerate projection), [1..4] classes, [5] near
+    // plane, [6] transparent (left out: scalar interval in a zero-opacity
+    // run of the TF).
+    std::array<std::uint32_t, 8> per_class{};
     std::string sorter;
+    std::string draw_path;  // "indexed" or "pull" (render.draw; gpu-radix always pulls)
 };
 
 struct PassInfo {

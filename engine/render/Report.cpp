@@ -10,11 +10,13 @@ nlohmann::json device_json(const vk::Device& d) {
 
 nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
     nlohmann::json classes = {{"discarded", st.per_class[0]}, {"class1", st.per_class[1]}, {"class2", st.per_class[2]},
-                              {"class3", st.per_class[3]},    {"class4", st.per_class[4]}, {"near_plane", st.per_class[5]}};
+                              {"class3", st.per_class[3]},    {"class4", st.per_class[4]}, {"near_plane", st.per_class[5]},
+                              {"transparent", st.per_class[6]}};
     return {{"tets", tets},
             {"visible", st.visible},
             {"classes", classes},
             {"sorter", st.sorter},
+            {"draw_path", st.draw_path},
             {"ms",
              {{"classify_gpu", st.classify_ms},
               {"classify_submit", st.classify_submit_ms},

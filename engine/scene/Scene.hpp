@@ -80,6 +80,15 @@ enum class Colouring { Average, Preintegrated };
 // The scene-file spelling: "average" or "preintegrated".
 const char* colouring_name(Colouring c);
 enum class FramebufferFormat { Rgba32f, Rgba16f };
+// How the fan draw gets its vertices (engine/render/PtRenderer.hpp):
+// "indexed" draws an index stream the CPU writes after the sort over
+// vertices the classification precomputes (about 115 device B/tet);
+// "pull" rebuilds every fan vertex in the vertex stage from the sorted
+// order (the lean path, under 64 B/tet). The device sort (gpu-radix)
+// always pulls.
+enum class DrawPath { Indexed, Pull };
+// The scene-file spelling: "indexed" or "pull".
+const char* draw_path_name(DrawPath d);
 
 struct RenderOptions {
     Colouring colouring = Colouring::Average;
@@ -89,6 +98,11 @@ struct RenderOptions {
     // Zero test tolerance of the classification, relative to the squared
     // projected size of the tet (see shaders/classify.frag).
     double zero_tolerance = 1e-6;
+    DrawPath draw = DrawPath::Indexed;
+    // Leave out, in the classification, every tet whose scalar interval
+    // lies in a run of the TF where tau is zero (it contributes exactly
+    // nothing); reported as "transparent".
+    bool cull_transparent = true;
     // Benchmarks: also build the raster-only baseline (the same triangles
     // with trivial shaders; PtRenderer::render_raster_baseline).
     bool raster_baseline = false;

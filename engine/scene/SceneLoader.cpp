@@ -281,6 +281,10 @@ Result<void> read_render(const json& j, const Ctx& ctx, RenderOptions& o) {
     o.framebuffer = fb == "rgba32f" ? FramebufferFormat::Rgba32f : FramebufferFormat::Rgba16f;
     PTVK_CHECK_OK(r.number("zero_tolerance", o.zero_tolerance, 0.0, 0.1));
     PTVK_CHECK_OK(r.boolean("raster_baseline", o.raster_baseline));
+    std::string draw = draw_path_name(o.draw);
+    PTVK_CHECK_OK(r.choice("draw", draw, {"indexed", "pull"}));
+    o.draw = draw == "indexed" ? DrawPath::Indexed : DrawPath::Pull;
+    PTVK_CHECK_OK(r.boolean("cull_transparent", o.cull_transparent));
     return r.finish();
 }
 
@@ -452,6 +456,7 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
 }
 
 const char* colouring_name(Colouring c) { return c == Colouring::Average ? "average" : "preintegrated"; }
+const char* draw_path_name(DrawPath d) { return d == DrawPath::Indexed ? "indexed" : "pull"; }
 
 Result<Scene> load_scene(const std::filesystem::path& path, const SceneLoadOptions& opts) {
     PTVK_TRY(std::string text, read_file_bytes(path));

@@ -42,6 +42,12 @@ Result<Buffer> Buffer::create(Device& device, VkDeviceSize size, VkBufferUsageFl
 
 void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
     std::memcpy(static_cast<char*>(mapped_) + offset, data, bytes);
+    flush();
+}
+
+void Buffer::flush() {
+    // The whole mapping: a sub-range would have to be aligned to
+    // nonCoherentAtomSize.
     if (!coherent_) {
         VkMappedMemoryRange r{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
         r.memory = memory_;

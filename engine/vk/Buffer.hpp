@@ -39,6 +39,9 @@ public:
     // non-coherent memory as needed.
     void write(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
     void read(void* data, VkDeviceSize bytes, VkDeviceSize offset = 0) const;
+    // For host-visible buffers written in place through mapped(): makes
+    // the writes visible to the device (non-coherent memory).
+    void flush();
     template <class T>
     void write(std::span<const T> items) {
         write(items.data(), items.size_bytes());

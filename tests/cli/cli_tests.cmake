@@ -45,9 +45,21 @@ ptvk_cli(diff_missing_file fail "nope.exr: cannot read EXR" diff ${CMAKE_CURRENT
 
 # Every benchmark scene runs in a short CI variant (32^2, one view, one
 # repeat); the test checks the outputs, never the timings.
+# The issue-14 workloads W1 and W2 read the PTINT grid mesh grid48.off,
+# generated (never committed) by ../shared/tools/gen_off.py into the build
+# folder by a test fixture; without the tool they are skipped.
+set(PTVK_BENCH_MESHES ${CMAKE_BINARY_DIR}/bench_meshes)
+add_test(NAME bench_mesh_grid48 COMMAND bash -c
+  "[ -f \"$0/grid48.off\" ] && exit 0; [ -f \"$1\" ] || { echo \"$1 is missing: the grid48 workloads are skipped\"; exit 0; }; mkdir -p \"$0\" && /usr/bin/python3 \"$1\" 48 \"$0/grid48.off\""
+  ${PTVK_BENCH_MESHES} ${CMAKE_SOURCE_DIR}/../shared/tools/gen_off.py)
+set_tests_properties(bench_mesh_grid48 PROPERTIES FIXTURES_SETUP grid48 TIMEOUT 300)
 file(GLOB PTVK_BENCH_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/bench/*.json)
 foreach(scene ${PTVK_BENCH_SCENES})
   get_filename_component(name ${scene} NAME_WE)
+  set(needs_grid48 "")
+  if(name MATCHES "_grid48$")
+    set(needs_grid48 "[ -f ${PTVK_BENCH_MESHES}/grid48.off ] || { echo 'grid48.off was not generated (../shared/tools/gen_off.py missing)'; exit 77; }; ")
+  endif()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/bench_${name})
   set(short --set "bench.size=[[32,32]]" --set bench.views=1 --set bench.repeats=1 --set bench.warmup=0)
   if(NOT name STREQUAL "spx")
@@ -56,9 +68,12 @@ foreach(scene ${PTVK_BENCH_SCENES})
                       --set "bench.framebuffer=[\"rgba32f\"]" --set bench.raster_baseline=false)
   endif()
   add_test(NAME cli_bench_${name}
-    COMMAND bash -c "\"$<TARGET_FILE:ptvk>\" bench \"$0\" --data ${SHARED} -o ${out} -q --validate \"$@\" && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${out} && test -s ${out}/error_vs_time.png"
+    COMMAND bash -c "${needs_grid48}\"$<TARGET_FILE:ptvk>\" bench \"$0\" --data ${SHARED} --data ${PTVK_BENCH_MESHES} -o ${out} -q --validate \"$@\" && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${out} && test -s ${out}/error_vs_time.png"
             ${scene} ${short})
-  set_tests_properties(cli_bench_${name} PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 900)
+  set_tests_properties(cli_bench_${name} PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77)
+  if(needs_grid48)
+    set_tests_properties(cli_bench_${name} PROPERTIES FIXTURES_REQUIRED grid48)
+  endif()
 endforeach()
 
 # The numerical-stability suite (issue 5): every case must be finite, keep

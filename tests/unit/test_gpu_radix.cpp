@@ -155,6 +155,10 @@ TEST_F(VkTest, GpuRadixIsLeftOutUnlessSelected) {
 // Sorting on the device changes nothing in the image: the same order feeds
 // the same draw, so the images are identical to the CPU exact sort's.
 void expect_same_image_as_exact(vk::Device& device, const TetMesh& mesh, Scene s, const std::string& what) {
+    // The device sort always pulls its fans: compare like with like, so
+    // that only the sort can differ (the indexed draw's own equivalence is
+    // test_fan_paths.cpp's).
+    s.render.draw = DrawPath::Pull;
     s.render.sort = "exact";
     auto cpu = test::render_scene_once(device, mesh, s);
     ASSERT_TRUE(cpu.ok()) << what << ": " << cpu.error().message;

@@ -1,0 +1,35 @@
+// FanIndexStream: the triangles of the indexed fan draw (render.draw =
+// "indexed"), written by the CPU after the sort, in draw order. Vertex ids
+// follow shaders/fan_indexed_vertex.glsl: a mesh vertex is its own id v
+// (< V), tet t's thick vertex is V + t and corner k of a near-plane tet is
+// V + T + 4t + k. Per class, with (a, b, c, d) the case's permutation of the
+// tet's vertices and T its thick vertex (ptvk_shared.h), the paper's fans
+// (Section 3.3, Figure 3) with no degenerate triangle:
+//   class 1 (d inside abc):      T a b, T b c, T c a          3 triangles
+//   class 2 (ab crosses cd):     T a c, T c b, T b d, T d a   4
+//   class 3 (d on segment ab):   T a c, T c b                 2
+//   class 4 (a, b coincide):     T c d                        1
+//   class 5 (near plane):        q0 q1 q2, q0 q2 q3           2
+// The first vertex of every triangle is T (or q0), the provoking vertex of
+// the flat near-plane tet id.
+#pragma once
+
+#include "mesh/TetMesh.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace ptvk {
+
+// Most indices one tet can take (class 2).
+inline constexpr std::uint32_t kFanIndicesPerTet = 12;
+
+// Writes the triangles of the tets in `order` (back to front) into `out`,
+// which holds at least kFanIndicesPerTet * order.size() entries, and returns
+// the number of indices written. `case_words[t]` is tet t's case word from
+// the classification; a tet of class 0 (never in a sorted order) writes
+// nothing.
+std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
+                                std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
+
+}  // namespace ptvk

@@ -1,0 +1,40 @@
+#include "scene/TfTexels.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ptvk {
+
+TfTexels sample_tf_texels(const TransferFunction& tf_in, double lo, double hi) {
+    const TransferFunction tf = tf_in.resolved(lo, hi);
+    const std::uint32_t n = tf.resolution;
+    TfTexels t;
+    t.rgba.resize(std::size_t(n) * 4);
+    t.opaque_prefix.assign(std::size_t(n) + 1, 0);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double s = lo + (hi - lo) * double(i) / double(n - 1);
+        const glm::dvec3 c = tf.color_at(s);
+        t.rgba[4 * i + 0] = static_cast<float>(c.r);
+        t.rgba[4 * i + 1] = static_cast<float>(c.g);
+        t.rgba[4 * i + 2] = static_cast<float>(c.b);
+        // tau without the opacity scale: the scale is a uniform, so the
+        // explorer can change it without a re-upload.
+        const float tau = static_cast<float>(tf.tau_at(s) / std::max(tf.opacity_scale, 1e-300));
+        t.rgba[4 * i + 3] = tau;
+        t.opaque_prefix[i + 1] = t.opaque_prefix[i] + (tau > 0.0f ? 1u : 0u);
+    }
+    return t;
+}
+
+TexelRange texels_read(double x0, double x1, double margin, std::uint32_t n) {
+    const double top = double(n - 1);
+    const double a = std::clamp(std::floor(x0 - margin), 0.0, top);
+    const double b = std::clamp(std::floor(x1 + margin) + 1.0, 0.0, top);
+    return {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
+}
+
+bool texels_transparent(const TfTexels& t, TexelRange r) {
+    return t.opaque_prefix[r.last + 1] == t.opaque_prefix[r.first];
+}
+
+}  // namespace ptvk

@@ -1,0 +1,55 @@
+// The indexed fan draw's index stream (engine/pt/FanIndexStream.hpp): the
+// paper's fans per class with no degenerate triangle, in draw order, over
+// the vertex ids of shaders/fan_indexed_vertex.glsl.
+#include "pt/FanIndexStream.hpp"
+
+#include "ptvk_shared.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace ptvk {
+namespace {
+
+// A case word: class and the permutation (a, b, c, d) = (p0, p1, p2, p3).
+std::uint32_t word(std::uint32_t cls, std::uint32_t p0, std::uint32_t p1, std::uint32_t p2, std::uint32_t p3) {
+    return cls | ((p0 | p1 << 2 | p2 << 4 | p3 << 6) << shared::PT_ORDER_SHIFT);
+}
+
+TEST(FanIndexStream, EveryClassGetsItsFanInDrawOrder) {
+    const std::vector<Tet> tets = {{10, 11, 12, 13}, {20, 21, 22, 23}, {30, 31, 32, 33}, {40, 41, 42, 43},
+                                   {50, 51, 52, 53}};
+    const std::uint32_t V = 100, T = 5;
+    const std::vector<std::uint32_t> words = {word(1, 0, 1, 2, 3), word(2, 3, 2, 1, 0), word(3, 1, 0, 3, 2),
+                                              word(4, 2, 3, 0, 1), 5u};
+    const std::vector<std::uint32_t> order = {4, 1, 0, 3, 2};
+    std::vector<std::uint32_t> out(order.size() * kFanIndicesPerTet, 0xdeadbeef);
+    const std::uint32_t n = write_fan_indices(order, words.data(), tets, V, out.data());
+    // 2 + 4 + 3 + 1 + 2 triangles.
+    ASSERT_EQ(n, 3u * 12u);
+    const std::vector<std::uint32_t> want = {
+        // tet 4, near plane: corners V + T + 16 ..
+        V + T + 16, V + T + 17, V + T + 18, V + T + 16, V + T + 18, V + T + 19,
+        // tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): T a c, T c b, T b d, T d a
+        V + 1, 23, 21, V + 1, 21, 22, V + 1, 22, 20, V + 1, 20, 23,
+        // tet 0, class 1, (a, b, c) = (10, 11, 12): T a b, T b c, T c a
+        V + 0, 10, 11, V + 0, 11, 12, V + 0, 12, 10,
+        // tet 3, class 4, (c, d) = (40, 41): T c d
+        V + 3, 40, 41,
+        // tet 2, class 3, (a, b, c) = (31, 30, 33): T a c, T c b
+        V + 2, 31, 33, V + 2, 33, 30};
+    EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
+    EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
+}
+
+TEST(FanIndexStream, EmptyOrderWritesNothing) {
+    const std::vector<Tet> tets = {{0, 1, 2, 3}};
+    const std::uint32_t w = 1;
+    std::uint32_t out = 7;
+    EXPECT_EQ(write_fan_indices({}, &w, tets, 4, &out), 0u);
+    EXPECT_EQ(out, 7u);
+}
+
+}  // namespace
+}  // namespace ptvk
