@@ -10,15 +10,19 @@
 #include "pt_common.glsl"
 
 layout(std140, set = 0, binding = BIND_CASES) uniform Cases { uvec4 case_words[21]; };
-layout(set = 0, binding = BIND_GEOM, rgba32f) writeonly uniform image2D geom_image;
-layout(set = 0, binding = BIND_KEY, r32f) writeonly uniform image2D key_image;
+// The outputs are colour attachments, one texel per tet (the paper's two
+// RGBA32F render targets, Section 3.1): llvmpipe writes them as whole 4x4
+// blocks, where storage-image or buffer stores scatter lane by lane.
+layout(location = 0) out vec4 out_geom;  // PT_GEOM record (ptvk_shared.h)
+layout(location = 1) out float out_key;  // PT_KEY: sort key, NaN = left out
 layout(std430, set = 0, binding = BIND_COUNTERS) buffer Counters { uint class_counts[PT_COUNTER_SLOTS]; };
 layout(std430, set = 0, binding = BIND_TF_OPAQUE) readonly buffer TfOpaque { uint tf_opaque_prefix[]; };
 #if PT_WRITE_THICK
 // The indexed fan draw reads each tet's thick vertex and the CPU its case
 // word (ptvk_shared.h, BIND_THICK).
-layout(std430, set = 0, binding = BIND_THICK) writeonly buffer Thick { vec4 thick[]; };
-layout(std430, set = 0, binding = BIND_CASE_WORDS) writeonly buffer CaseWords { uint case_words_out[]; };
+layout(location = 2) out vec4 out_thick_clip;
+layout(location = 3) out vec4 out_thick_ray;
+layout(location = 4) out uint out_case;
 #endif
 
 // Zero-test tolerance relative to the squared projected size: a cross
@@ -78,7 +82,6 @@ float world_param(float u, float wa, float wb) {
 void main() {
     const uint tet = uint(gl_FragCoord.y) * frame.grid_width + uint(gl_FragCoord.x);
     if (tet >= frame.tet_count) return;
-    const ivec2 texel = tet_texel(tet);
     const uvec4 ids = tets[tet];
     vec3 P[4];
     float S[4];
@@ -87,13 +90,15 @@ void main() {
         P[i] = v.xyz;
         S[i] = v.w;
     }
-    if (tet_is_transparent(vec4(S[0], S[1], S[2], S[3]))) {
-        // Left out: never sorted, never drawn (a NaN key, class 0).
-        imageStore(geom_image, texel, vec4(0.0));
-        imageStore(key_image, texel, vec4(uintBitsToFloat(0x7fc00000u)));
-        count_class(PT_COUNTER_TRANSPARENT);
-        return;
-    }
+    // One exit: llvmpipe runs every branch of a fragment shader under a
+    // mask, so each output is written once, at the end, and the class is
+    // counted once.
+    vec4 geom = vec4(0.0);
+    float key = uintBitsToFloat(0x7fc00000u);  // NaN: never sorted, never drawn
+    uint slot;                                 // counter slot: class, 0, 5 or PT_COUNTER_TRANSPARENT
+#if PT_WRITE_THICK
+    vec4 thick_clip = vec4(0.0), thick_ray = vec4(0.0);
+#endif
     vec4 clip[4];
     vec2 p[4];
     bool behind = false;
@@ -105,100 +110,109 @@ void main() {
         p[i] = clip[i].xy / clip[i].w;
     }
     const vec3 center = 0.25 * (P[0] + P[1] + P[2] + P[3]);
-    const float key = frame.eye_ortho.w > 0.5 ? view_depth(center) : distance(center, frame.eye_ortho.xyz);
-    if (behind) {
-        imageStore(geom_image, texel, vec4(0.0, 0.0, 0.0, uintBitsToFloat(5u | (4u << PT_FAN_SHIFT))));
-        imageStore(key_image, texel, vec4(key));
-#if PT_WRITE_THICK
-        case_words_out[tet] = 5u;
-#endif
-        count_class(5u);
-        return;
-    }
-
-    float size2 = 0.0;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) {
-            const vec2 e = p[j] - p[i];
-            size2 = max(size2, dot(e, e));
-        }
-    const float tol = ZERO_TOLERANCE * size2;
-    const int t1 = ternary(cross2(p[1] - p[0], p[2] - p[0]), tol);
-    const int t2 = ternary(cross2(p[1] - p[0], p[3] - p[0]), tol);
-    const int t3 = ternary(cross2(p[2] - p[0], p[3] - p[0]), tol);
-    const int t4 = ternary(cross2(p[1] - p[2], p[1] - p[3]), tol);
-    const uint index = uint(27 * t1 + 9 * t2 + 3 * t3 + t4);
-    const uint word = case_words[index / 4u][index % 4u];
-    const uint cls = case_class(word);
-    if (cls == 0u || !(size2 > 0.0)) {
-        // Degenerate projection (all four on a line, or a point): nothing to draw.
-        imageStore(geom_image, texel, vec4(0.0, 0.0, 0.0, uintBitsToFloat(index << PT_CASE_INDEX_SHIFT)));
-        imageStore(key_image, texel, vec4(uintBitsToFloat(0x7fc00000u)));
-        count_class(0u);
-        return;
-    }
-    const uint a = case_vertex(word, 0u), b = case_vertex(word, 1u), c = case_vertex(word, 2u), d = case_vertex(word, 3u);
-    vec2 params = vec2(0.0);
-    // The thick segment X0 -> X0 + dX, dX formed from vertex differences so
-    // that it carries eps * (tet size) rather than eps * (distance from the
-    // origin), and the scalars s0, s1 at its ends.
-    vec3 X0, dX;
-    float s0, s1;
-    if (cls == 1u) {
-        // d inside triangle abc: screen barycentrics of d, then perspective
-        // correction (weights divided by clip w) to world barycentrics.
-        const float area = cross2(p[b] - p[a], p[c] - p[a]);
-        float la = cross2(p[b] - p[d], p[c] - p[d]) / area;
-        float lb = cross2(p[c] - p[d], p[a] - p[d]) / area;
-        float lc = 1.0 - la - lb;
-        vec3 wl = vec3(la / clip[a].w, lb / clip[b].w, lc / clip[c].w);
-        wl /= (wl.x + wl.y + wl.z);
-        params = wl.xy;
-        X0 = P[d];
-        dX = wl.x * (P[a] - P[d]) + wl.y * (P[b] - P[d]) + wl.z * (P[c] - P[d]);
-        s0 = S[d];
-        s1 = wl.x * S[a] + wl.y * S[b] + wl.z * S[c];
-    } else if (cls == 2u) {
-        // Segments ab and cd cross: each gets ITS OWN parameter (the flaw of
-        // VTK and DiffTetVR is to reuse one for both).
-        const vec2 r = p[b] - p[a], s = p[d] - p[c];
-        const float den = cross2(r, s);
-        const float u = clamp(cross2(p[c] - p[a], s) / den, 0.0, 1.0);
-        const float v = clamp(cross2(p[c] - p[a], r) / den, 0.0, 1.0);
-        params = vec2(world_param(u, clip[a].w, clip[b].w), world_param(v, clip[c].w, clip[d].w));
-        X0 = mix(P[a], P[b], params.x);
-        dX = (P[c] - P[a]) + params.y * (P[d] - P[c]) - params.x * (P[b] - P[a]);
-        s0 = mix(S[a], S[b], params.x);
-        s1 = mix(S[c], S[d], params.y);
-    } else if (cls == 3u) {
-        const vec2 r = p[b] - p[a];
-        const float u = clamp(dot(p[d] - p[a], r) / dot(r, r), 0.0, 1.0);
-        params = vec2(world_param(u, clip[a].w, clip[b].w), 0.0);
-        X0 = P[d];
-        dX = (P[a] - P[d]) + params.x * (P[b] - P[a]);
-        s0 = S[d];
-        s1 = mix(S[a], S[b], params.x);
+    const float depth = frame.eye_ortho.w > 0.5 ? view_depth(center) : distance(center, frame.eye_ortho.xyz);
+    if (tet_is_transparent(vec4(S[0], S[1], S[2], S[3]))) {
+        slot = PT_COUNTER_TRANSPARENT;
+    } else if (behind) {
+        geom = vec4(0.0, 0.0, 0.0, uintBitsToFloat(5u | (4u << PT_FAN_SHIFT)));
+        key = depth;
+        slot = 5u;
     } else {
-        X0 = P[a];
-        dX = P[b] - P[a];
-        s0 = S[a];
-        s1 = S[b];
-    }
-    imageStore(geom_image, texel, vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT))));
-    imageStore(key_image, texel, vec4(key));
+        float size2 = 0.0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) {
+                const vec2 e = p[j] - p[i];
+                size2 = max(size2, dot(e, e));
+            }
+        const float tol = ZERO_TOLERANCE * size2;
+        const int t1 = ternary(cross2(p[1] - p[0], p[2] - p[0]), tol);
+        const int t2 = ternary(cross2(p[1] - p[0], p[3] - p[0]), tol);
+        const int t3 = ternary(cross2(p[2] - p[0], p[3] - p[0]), tol);
+        const int t4 = ternary(cross2(p[1] - p[2], p[1] - p[3]), tol);
+        const uint index = uint(27 * t1 + 9 * t2 + 3 * t3 + t4);
+        const uint word = case_words[index / 4u][index % 4u];
+        const uint cls = case_class(word);
+        if (cls == 0u || !(size2 > 0.0)) {
+            // Degenerate projection (all four on a line, or a point): nothing to draw.
+            geom = vec4(0.0, 0.0, 0.0, uintBitsToFloat(index << PT_CASE_INDEX_SHIFT));
+            slot = 0u;
+        } else {
+            const uint a = case_vertex(word, 0u), b = case_vertex(word, 1u), c = case_vertex(word, 2u),
+                       d = case_vertex(word, 3u);
+            vec2 params = vec2(0.0);
+            // The thick segment X0 -> X0 + dX, dX formed from vertex
+            // differences so that it carries eps * (tet size) rather than
+            // eps * (distance from the origin), and the scalars s0, s1 at
+            // its ends.
+            vec3 X0, dX;
+            float s0, s1;
+            if (cls == 1u) {
+                // d inside triangle abc: screen barycentrics of d, then
+                // perspective correction (weights divided by clip w) to
+                // world barycentrics.
+                const float area = cross2(p[b] - p[a], p[c] - p[a]);
+                float la = cross2(p[b] - p[d], p[c] - p[d]) / area;
+                float lb = cross2(p[c] - p[d], p[a] - p[d]) / area;
+                float lc = 1.0 - la - lb;
+                vec3 wl = vec3(la / clip[a].w, lb / clip[b].w, lc / clip[c].w);
+                wl /= (wl.x + wl.y + wl.z);
+                params = wl.xy;
+                X0 = P[d];
+                dX = wl.x * (P[a] - P[d]) + wl.y * (P[b] - P[d]) + wl.z * (P[c] - P[d]);
+                s0 = S[d];
+                s1 = wl.x * S[a] + wl.y * S[b] + wl.z * S[c];
+            } else if (cls == 2u) {
+                // Segments ab and cd cross: each gets ITS OWN parameter (the
+                // flaw of VTK and DiffTetVR is to reuse one for both).
+                const vec2 r = p[b] - p[a], s = p[d] - p[c];
+                const float den = cross2(r, s);
+                const float u = clamp(cross2(p[c] - p[a], s) / den, 0.0, 1.0);
+                const float v = clamp(cross2(p[c] - p[a], r) / den, 0.0, 1.0);
+                params = vec2(world_param(u, clip[a].w, clip[b].w), world_param(v, clip[c].w, clip[d].w));
+                X0 = mix(P[a], P[b], params.x);
+                dX = (P[c] - P[a]) + params.y * (P[d] - P[c]) - params.x * (P[b] - P[a]);
+                s0 = mix(S[a], S[b], params.x);
+                s1 = mix(S[c], S[d], params.y);
+            } else if (cls == 3u) {
+                const vec2 r = p[b] - p[a];
+                const float u = clamp(dot(p[d] - p[a], r) / dot(r, r), 0.0, 1.0);
+                params = vec2(world_param(u, clip[a].w, clip[b].w), 0.0);
+                X0 = P[d];
+                dX = (P[a] - P[d]) + params.x * (P[b] - P[a]);
+                s0 = S[d];
+                s1 = mix(S[a], S[b], params.x);
+            } else {
+                X0 = P[a];
+                dX = P[b] - P[a];
+                s0 = S[a];
+                s1 = S[b];
+            }
+            geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
+            key = depth;
+            slot = cls;
 #if PT_WRITE_THICK
-    // The thick vertex exactly as fan_vertex.glsl makes it for slot 0: the
-    // front end's clip position and (sf, sb * r, A, r).
-    const float dz = -(frame.view[0][2] * dX.x + frame.view[1][2] * dX.y + frame.view[2][2] * dX.z);
-    const bool first_is_front = dz >= 0.0;
-    const vec3 front = first_is_front ? X0 : X0 + dX, back = first_is_front ? X0 + dX : X0;
-    const vec4 clip_front = frame.view_proj * vec4(front, 1.0);
-    const float inv_wb = 1.0 / clip_w(back);
-    const float r = clip_front.w * inv_wb;
-    const float sf = first_is_front ? s0 : s1, sb = first_is_front ? s1 : s0;
-    thick[2u * tet] = clip_front;
-    thick[2u * tet + 1u] = vec4(sf, sb * r, abs(dz) * inv_wb, r);
-    case_words_out[tet] = word;
+            // The thick vertex exactly as fan_vertex.glsl makes it for slot
+            // 0: the front end's clip position and (sf, sb * r, A, r).
+            const float dz = -(frame.view[0][2] * dX.x + frame.view[1][2] * dX.y + frame.view[2][2] * dX.z);
+            const bool first_is_front = dz >= 0.0;
+            const vec3 front = first_is_front ? X0 : X0 + dX, back = first_is_front ? X0 + dX : X0;
+            thick_clip = frame.view_proj * vec4(front, 1.0);
+            const float inv_wb = 1.0 / clip_w(back);
+            const float r = thick_clip.w * inv_wb;
+            const float sf = first_is_front ? s0 : s1, sb = first_is_front ? s1 : s0;
+            thick_ray = vec4(sf, sb * r, abs(dz) * inv_wb, r);
 #endif
-    count_class(cls);
+        }
+    }
+    out_geom = geom;
+    out_key = key;
+#if PT_WRITE_THICK
+    out_thick_clip = thick_clip;
+    out_thick_ray = thick_ray;
+    // The CPU counts the classes from these (the indexed draw reads them
+    // back anyway): the case word, or the counter slot of a tet not drawn.
+    out_case = slot >= 1u && slot <= 4u ? floatBitsToUint(geom.w) & 0xffffu : slot;
+#else
+    count_class(slot);
+#endif
 }

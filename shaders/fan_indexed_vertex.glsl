@@ -18,7 +18,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "pt_common.glsl"
 
-layout(std430, set = 0, binding = BIND_THICK) readonly buffer Thick { vec4 thick[]; };
+layout(set = 0, binding = BIND_THICK, rgba32f) readonly uniform image2D thick_clip;
+layout(set = 0, binding = BIND_THICK_RAY, rgba32f) readonly uniform image2D thick_ray;
 
 layout(location = 0) out vec4 v_ray;           // (sf, sb * r, A, r), see fan_vertex.glsl
 layout(location = 1) flat out uint v_near_tet;  // class 5: the tet to ray-cast, else PT_NO_NEAR_TET
@@ -41,8 +42,8 @@ void main() {
         v_ray = vec4(v.w, v.w, 0.0, 1.0);
     } else if (id < near_first) {
         const uint t = id - thin;
-        gl_Position = thick[2u * t];
-        v_ray = thick[2u * t + 1u];
+        gl_Position = imageLoad(thick_clip, tet_texel(t));
+        v_ray = imageLoad(thick_ray, tet_texel(t));
     } else if (NEAR_PATH) {
         const uint c = id - near_first;
         near_plane_corner(c >> 2u, c & 3u);

@@ -40,7 +40,8 @@ PTVK_CONST uint PT_FAN_MASK = 7u;
 PTVK_CONST uint PT_ORDER_SHIFT = 8u;
 
 // ---------------------------------------------------------------- records
-// The classification pass writes, per tet, one texel of each image at
+// The classification pass writes, per tet, one texel of each image (colour
+// attachments of the grid_width x grid_height classification pass) at
 // (tet % grid_width, tet / grid_width):
 //   image PT_GEOM (RGBA32F): x, y = thick-vertex parameters (below),
 //       z = thickness l at the thick vertex in world units,
@@ -79,7 +80,7 @@ PTVK_CONST uint BIND_VERTICES = 0u;
 PTVK_CONST uint BIND_TETS = 2u;        // storage buffer: uvec4 per tet
 PTVK_CONST uint BIND_CASES = 3u;       // uniform buffer: the 81 case words (uvec4[21])
 PTVK_CONST uint BIND_GEOM = 4u;        // storage image RGBA32F
-PTVK_CONST uint BIND_KEY = 5u;         // storage image R32F
+PTVK_CONST uint BIND_KEY = 5u;         // unused since the key is a colour attachment (number kept free)
 PTVK_CONST uint BIND_TF = 6u;          // combined sampler: 1D RGBA32F (rgb colour, tau)
 PTVK_CONST uint BIND_PSI = 7u;         // combined sampler: 2D R32F psi table
 PTVK_CONST uint BIND_ORDER = 8u;       // storage buffer: sorted visible tet ids
@@ -91,11 +92,13 @@ PTVK_CONST uint BIND_COUNTERS = 11u;   // storage buffer: uint[8], tets per clas
 // to leave out transparent tets; rewritten with the TF, never with the mesh.
 PTVK_CONST uint BIND_TF_OPAQUE = 15u;
 // The indexed fan draw (render.draw = "indexed", fan_indexed.vert): the
-// classification writes each tet's thick vertex, 2 vec4 (clip position of
-// the front point; the interpolants (sf, sb * r, A, r) of fan_vertex.glsl),
-// and its case word, which the CPU reads to build the frame's index stream.
-PTVK_CONST uint BIND_THICK = 16u;       // storage buffer: vec4[2 * tets]
-PTVK_CONST uint BIND_CASE_WORDS = 17u;  // storage buffer: uint per tet (host-visible)
+// classification writes, as colour attachments beside PT_GEOM and PT_KEY,
+// each tet's thick vertex in two RGBA32F images (clip position of the
+// front point; the interpolants (sf, sb * r, A, r) of fan_vertex.glsl) and
+// its case word (R32UI), which is copied out for the CPU to build the
+// frame's index stream. The draw reads the thick vertex as storage images.
+PTVK_CONST uint BIND_THICK = 16u;      // storage image RGBA32F: thick vertex clip position
+PTVK_CONST uint BIND_THICK_RAY = 17u;  // storage image RGBA32F: thick vertex interpolants
 PTVK_CONST uint PT_COUNTER_SLOTS = 8u;
 PTVK_CONST uint PT_COUNTER_TRANSPARENT = 6u;  // tets left out: scalar interval inside a zero-opacity run
 

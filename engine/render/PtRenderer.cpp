@@ -50,7 +50,8 @@ struct PtRenderer::Impl {
     // The indexed draw (render.draw = "indexed"): thick vertices and case
     // words from the classification, the frame's index stream from the CPU.
     bool indexed = false;
-    vk::Buffer thick, case_words, index_stream;
+    vk::Image thick_clip, thick_ray, case_image;
+    vk::Buffer case_words, index_stream;
     std::vector<std::uint32_t> case_host;
     std::vector<Tet> tets_host;  // as uploaded (degenerate tets collapsed)
     std::uint32_t vertex_count = 0, index_count = 0;
@@ -91,12 +92,24 @@ struct PtRenderer::Impl {
     vk::Sampler depth_sampler;
     vk::Pipeline opaque_pipeline;
     void record_opaque(VkCommandBuffer cmd);
+    void record_classify(VkCommandBuffer cmd);
     // Begins rendering into the colour target (and `depth`, if any) with
     // the full-target viewport and scissor, `pipeline` and set 0 bound.
     void begin_pass(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& colour, const VkRenderingAttachmentInfo* depth,
                     VkPipeline pipeline);
 
     bool uses(const std::string& r) const { return resources.count(r) != 0; }
+    // The classification pass's colour attachments, in location order.
+    std::vector<VkImage> classification_images() const {
+        std::vector<VkImage> v{geom.handle(), key.handle()};
+        if (indexed) v.insert(v.end(), {thick_clip.handle(), thick_ray.handle(), case_image.handle()});
+        return v;
+    }
+    std::vector<VkImageView> classification_views() const {
+        std::vector<VkImageView> v{geom.view(), key.view()};
+        if (indexed) v.insert(v.end(), {thick_clip.view(), thick_ray.view(), case_image.view()});
+        return v;
+    }
     Result<void> build(const TetMesh& mesh, const GltfScene* context);
     Result<void> upload_image(vk::Image& image, const void* data, VkDeviceSize bytes, VkImageLayout final_layout);
     Result<void> upload_tf(const TransferFunction& tf);
@@ -133,6 +146,36 @@ void PtRenderer::Impl::record_fan_draw(VkCommandBuffer cmd, VkPipeline pipeline,
         if (last_draws > 0)
             vkCmdDrawIndexedIndirect(cmd, command_buffer, 0, last_draws, sizeof(VkDrawIndexedIndirectCommand));
     }
+    vkCmdEndRendering(cmd);
+}
+
+void PtRenderer::Impl::record_classify(VkCommandBuffer cmd) {
+    // One fragment per tet over a grid_w x grid_h grid, into the colour
+    // attachments (every texel of a tet is written; the tail past the last
+    // tet is never read).
+    std::vector<VkRenderingAttachmentInfo> outs;
+    for (VkImageView v : classification_views()) {
+        VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        a.imageView = v;
+        a.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        a.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        outs.push_back(a);
+    }
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {grid_w, grid_h}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = static_cast<std::uint32_t>(outs.size());
+    ri.pColorAttachments = outs.data();
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(grid_w), float(grid_h), 0, 1};
+    VkRect2D sc{{0, 0}, {grid_w, grid_h}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, classify_pipeline);
+    VkDescriptorSet ds = set->handle();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &ds, 0, nullptr);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
 }
 
@@ -387,10 +430,12 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     PTVK_TRY(counters, vk::Buffer::create(*device, sh::PT_COUNTER_SLOTS * 4,
                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                           vk::MemoryUse::Readback, "classify"));
-    const VkImageUsageFlags storage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    PTVK_TRY(geom, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32G32B32A32_SFLOAT, grid_w, grid_h, storage},
-                                     "classify"));
-    PTVK_TRY(key, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32_SFLOAT, grid_w, grid_h, storage},
+    // The classification's colour attachments; the pulled draw reads geom
+    // as a storage image, the sorts copy the keys out.
+    const VkImageUsageFlags attachment = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    PTVK_TRY(geom, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32G32B32A32_SFLOAT, grid_w, grid_h,
+                                               attachment | VK_IMAGE_USAGE_STORAGE_BIT}, "classify"));
+    PTVK_TRY(key, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32_SFLOAT, grid_w, grid_h, attachment},
                                     "classify"));
     if (gpu_sort) {
         GpuRadixOptions go;
@@ -405,10 +450,16 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     } else if (indexed) {
         PTVK_TRY(key_readback, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4,
                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "sort"));
-        PTVK_TRY(thick, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 32, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                           vk::MemoryUse::DeviceLocal, "classify"));
-        PTVK_TRY(case_words, vk::Buffer::create(*device, VkDeviceSize(tet_count) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                                vk::MemoryUse::Readback, "classify"));
+        const VkImageUsageFlags thick_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+        PTVK_TRY(thick_clip, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32G32B32A32_SFLOAT, grid_w, grid_h,
+                                                         thick_usage}, "classify"));
+        PTVK_TRY(thick_ray, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32G32B32A32_SFLOAT, grid_w, grid_h,
+                                                        thick_usage}, "classify"));
+        PTVK_TRY(case_image, vk::Image::create(*device, {VK_IMAGE_TYPE_2D, VK_FORMAT_R32_UINT, grid_w, grid_h,
+                                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+                                                "classify"));
+        PTVK_TRY(case_words, vk::Buffer::create(*device, VkDeviceSize(grid_w) * grid_h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                vk::MemoryUse::Readback, "sort"));
         PTVK_TRY(index_stream, vk::Buffer::create(*device, VkDeviceSize(tet_count) * kFanIndicesPerTet * 4,
                                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
         case_host.resize(tet_count);
@@ -476,11 +527,12 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         PTVK_TRY(depth_sampler, vk::create_nearest_clamp_sampler(*device));
     }
 
-    // Storage images live in GENERAL.
+    // The classification images live in GENERAL: written as colour
+    // attachments, read as storage images and by copies.
     PTVK_TRY(double ms0, pool->run_once([&](VkCommandBuffer cmd) {
-        for (VkImage im : {geom.handle(), key.handle()})
+        for (VkImage im : classification_images())
             vk::image_barrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     }));
     (void)ms0;
 
@@ -490,15 +542,14 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                 {sh::BIND_TETS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
                 {sh::BIND_CASES, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
                 {sh::BIND_GEOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all},
-                {sh::BIND_KEY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all},
                 {sh::BIND_TF, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all},
                 {sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
                 {sh::BIND_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
                 {sh::BIND_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all}};
     if (uses("order")) bindings.push_back({sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
     if (uses("thick")) {
-        bindings.push_back({sh::BIND_THICK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
-        bindings.push_back({sh::BIND_CASE_WORDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
+        bindings.push_back({sh::BIND_THICK, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all});
+        bindings.push_back({sh::BIND_THICK_RAY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, all});
     }
     if (uses("psi")) bindings.push_back({sh::BIND_PSI, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all});
     if (uses("capture")) bindings.push_back({sh::BIND_CAPTURE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all});
@@ -532,8 +583,8 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     set->write_buffer(sh::BIND_COUNTERS, sb, counters);
     if (uses("order")) set->write_buffer(sh::BIND_ORDER, sb, order_buffer);
     if (uses("thick")) {
-        set->write_buffer(sh::BIND_THICK, sb, thick);
-        set->write_buffer(sh::BIND_CASE_WORDS, sb, case_words);
+        set->write_storage_image(sh::BIND_THICK, thick_clip.view());
+        set->write_storage_image(sh::BIND_THICK_RAY, thick_ray.view());
     }
     set->write_buffer(sh::BIND_TF_OPAQUE, sb, tf_opaque);
     if (uses("capture")) {
@@ -551,7 +602,6 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         set->write_sampled_image(sh::BIND_OPAQUE_DEPTH, opaque_depth.view(), depth_sampler);
     }
     set->write_storage_image(sh::BIND_GEOM, geom.view());
-    set->write_storage_image(sh::BIND_KEY, key.view());
     set->write_sampled_image(sh::BIND_TF, tf_texture.view(), sampler);
 
     VkDescriptorSetLayout layouts[] = {set_layout};
@@ -571,6 +621,10 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         const bool subgroup_counts = (di.subgroup_stages & VK_SHADER_STAGE_FRAGMENT_BIT) &&
                                      (di.subgroup_ops & VK_SUBGROUP_FEATURE_BALLOT_BIT);
         d.fragment_spec.values = {bits, subgroup_counts ? 1u : 0u};
+        d.color_formats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT};
+        if (indexed)
+            d.color_formats.insert(d.color_formats.end(),
+                                   {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT});
         PTVK_TRY(classify_pipeline, vk::create_graphics_pipeline(*device, d));
     }
     PTVK_TRY(draw_pipeline, make_draw_pipeline(false));
@@ -631,7 +685,15 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
 Result<void> PtRenderer::Impl::sort_on_cpu(FrameStats& st, shared::PtFrame& f, std::uint32_t& draws) {
     auto t0 = Clock::now();
     key_readback.read(keys_host.data(), VkDeviceSize(tet_count) * 4);
-    counters.read(st.per_class.data(), sizeof(st.per_class));
+    if (indexed) {
+        // The indexed classification counts nothing on the device: its case
+        // words (class bits, or the slot of a tet left out) are read here.
+        case_words.read(case_host.data(), VkDeviceSize(tet_count) * 4);  // the first tet_count texels
+        st.per_class = {};
+        for (const std::uint32_t w : case_host) ++st.per_class[w & sh::PT_CLASS_MASK];
+    } else {
+        counters.read(st.per_class.data(), sizeof(st.per_class));
+    }
     st.readback_ms = ms_since(t0);
     t0 = Clock::now();
     sorter->sort(keys_host, order_host);
@@ -641,7 +703,6 @@ Result<void> PtRenderer::Impl::sort_on_cpu(FrameStats& st, shared::PtFrame& f, s
     t0 = Clock::now();
     if (indexed) {
         // The frame's triangles in draw order (FanIndexStream.hpp).
-        case_words.read(case_host.data(), VkDeviceSize(tet_count) * 4);
         auto* out = static_cast<std::uint32_t*>(index_stream.mapped());
         index_count = write_fan_indices(order_host, case_host.data(), tets_host, vertex_count, out);
         index_stream.flush();
@@ -704,47 +765,40 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     m.queries->reset(cmd);
     vkCmdFillBuffer(cmd, m.counters, 0, VK_WHOLE_SIZE, 0);
     // Previous frame's readers of the classification images and counters
-    // (vertex, compute, copy, host) before this frame's writes.
+    // (vertex and compute shaders, copies, the host) before this frame's
+    // attachment writes and counter atomics.
     vk::memory_barrier(cmd,
                        VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
                            VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT,
                        VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     m.queries->write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    {
-        VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        ri.renderArea = {{0, 0}, {m.grid_w, m.grid_h}};
-        ri.layerCount = 1;
-        vkCmdBeginRendering(cmd, &ri);
-        VkViewport vp{0, 0, float(m.grid_w), float(m.grid_h), 0, 1};
-        VkRect2D sc{{0, 0}, {m.grid_w, m.grid_h}};
-        vkCmdSetViewport(cmd, 0, 1, &vp);
-        vkCmdSetScissor(cmd, 0, 1, &sc);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.classify_pipeline);
-        VkDescriptorSet ds = m.set->handle();
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout, 0, 1, &ds, 0, nullptr);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-        vkCmdEndRendering(cmd);
-    }
+    m.record_classify(cmd);
     m.queries->write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                       VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+    // Attachments and counters to the copies, the host and the draw's
+    // vertex stage (which reads geom or the thick vertex).
+    vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                       VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     {
-        vk::image_barrier(cmd, m.key.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {m.grid_w, m.grid_h, 1};
         // The device sort reads the keys where they are copied; the CPU
-        // sorters read them from mapped memory.
+        // sorters read them (and the indexed draw its case words) from
+        // mapped memory.
+        std::vector<VkImage> copied{m.key.handle()};
+        if (m.indexed) copied.push_back(m.case_image.handle());
+        vk::to_transfer_source(cmd, copied, true);
         vkCmdCopyImageToBuffer(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                m.gpu_sorter ? m.gpu_sorter->raw_keys() : m.key_readback.handle(), 1, &region);
-        vk::image_barrier(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
-                          VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        if (m.indexed)
+            vkCmdCopyImageToBuffer(cmd, m.case_image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   m.case_words.handle(), 1, &region);
+        vk::to_transfer_source(cmd, copied, false);
     }
     if (m.gpu_sorter)
         vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -877,23 +931,22 @@ Result<PtRenderer::Classification> PtRenderer::read_classification() {
     PTVK_TRY(vk::Buffer buf, vk::Buffer::create(*m.device, texels * 20, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                 vk::MemoryUse::Readback, "test_readback"));
     PTVK_TRY(double ms, m.pool->run_once([&](VkCommandBuffer cmd) {
-        for (VkImage im : {m.geom.handle(), m.key.handle()})
-            vk::image_barrier(cmd, im, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                              VK_ACCESS_2_TRANSFER_READ_BIT);
+        // The images stay in GENERAL (see build()).
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {m.grid_w, m.grid_h, 1};
+        const std::vector<VkImage> copied{m.geom.handle(), m.key.handle()};
+        vk::to_transfer_source(cmd, copied, true);
         vkCmdCopyImageToBuffer(cmd, m.geom.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf, 1, &region);
         region.bufferOffset = texels * 16;
         vkCmdCopyImageToBuffer(cmd, m.key.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buf, 1, &region);
-        for (VkImage im : {m.geom.handle(), m.key.handle()})
-            vk::image_barrier(cmd, im, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
-                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+        vk::to_transfer_source(cmd, copied, false);
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     }));
     (void)ms;
     c.geom.resize(std::size_t(m.tet_count) * 4);
