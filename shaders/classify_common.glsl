@@ -72,12 +72,6 @@ bool tet_is_transparent(vec4 S) {
 float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
 int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); }
 
-// World-space parameter of the point at screen parameter u on a segment
-// whose ends have clip w wa and wb (perspective correction).
-float world_param(float u, float wa, float wb) {
-    const float den = u * wa + (1.0 - u) * wb;
-    return den != 0.0 ? clamp(u * wa / den, 0.0, 1.0) : u;
-}
 
 void main() {
     const uint tet = uint(gl_FragCoord.y) * frame.grid_width + uint(gl_FragCoord.x);
@@ -137,56 +131,59 @@ void main() {
             geom = vec4(0.0, 0.0, 0.0, uintBitsToFloat(index << PT_CASE_INDEX_SHIFT));
             slot = 0u;
         } else {
-            const uint a = case_vertex(word, 0u), b = case_vertex(word, 1u), c = case_vertex(word, 2u),
-                       d = case_vertex(word, 3u);
-            vec2 params = vec2(0.0);
-            // The thick segment X0 -> X0 + dX, dX formed from vertex
-            // differences so that it carries eps * (tet size) rather than
-            // eps * (distance from the origin), and the scalars s0, s1 at
-            // its ends.
-            vec3 X0, dX;
-            float s0, s1;
-            if (cls == 1u) {
-                // d inside triangle abc: screen barycentrics of d, then
-                // perspective correction (weights divided by clip w) to
-                // world barycentrics.
-                const float area = cross2(p[b] - p[a], p[c] - p[a]);
-                float la = cross2(p[b] - p[d], p[c] - p[d]) / area;
-                float lb = cross2(p[c] - p[d], p[a] - p[d]) / area;
-                float lc = 1.0 - la - lb;
-                vec3 wl = vec3(la / clip[a].w, lb / clip[b].w, lc / clip[c].w);
-                wl /= (wl.x + wl.y + wl.z);
-                params = wl.xy;
-                X0 = P[d];
-                dX = wl.x * (P[a] - P[d]) + wl.y * (P[b] - P[d]) + wl.z * (P[c] - P[d]);
-                s0 = S[d];
-                s1 = wl.x * S[a] + wl.y * S[b] + wl.z * S[c];
-            } else if (cls == 2u) {
-                // Segments ab and cd cross: each gets ITS OWN parameter (the
-                // flaw of VTK and DiffTetVR is to reuse one for both).
-                const vec2 r = p[b] - p[a], s = p[d] - p[c];
-                const float den = cross2(r, s);
-                const float u = clamp(cross2(p[c] - p[a], s) / den, 0.0, 1.0);
-                const float v = clamp(cross2(p[c] - p[a], r) / den, 0.0, 1.0);
-                params = vec2(world_param(u, clip[a].w, clip[b].w), world_param(v, clip[c].w, clip[d].w));
-                X0 = mix(P[a], P[b], params.x);
-                dX = (P[c] - P[a]) + params.y * (P[d] - P[c]) - params.x * (P[b] - P[a]);
-                s0 = mix(S[a], S[b], params.x);
-                s1 = mix(S[c], S[d], params.y);
-            } else if (cls == 3u) {
-                const vec2 r = p[b] - p[a];
-                const float u = clamp(dot(p[d] - p[a], r) / dot(r, r), 0.0, 1.0);
-                params = vec2(world_param(u, clip[a].w, clip[b].w), 0.0);
-                X0 = P[d];
-                dX = (P[a] - P[d]) + params.x * (P[b] - P[a]);
-                s0 = S[d];
-                s1 = mix(S[a], S[b], params.x);
-            } else {
-                X0 = P[a];
-                dX = P[b] - P[a];
-                s0 = S[a];
-                s1 = S[b];
-            }
+            // The case's permutation (a, b, c, d), applied once: llvmpipe
+            // runs every class's branch under a mask, so the classes share
+            // one straight-line path with their differences in selects
+            // (as fan_vertex.glsl does for the fan slots).
+            const uvec4 perm = uvec4(case_vertex(word, 0u), case_vertex(word, 1u), case_vertex(word, 2u),
+                                     case_vertex(word, 3u));
+            const vec2 pa = p[perm.x], pb = p[perm.y], pc = p[perm.z], pd = p[perm.w];
+            const vec3 A = P[perm.x], B = P[perm.y], C = P[perm.z], D = P[perm.w];
+            const vec4 Sp = vec4(S[perm.x], S[perm.y], S[perm.z], S[perm.w]);
+            const vec4 iw = vec4(1.0 / clip[perm.x].w, 1.0 / clip[perm.y].w, 1.0 / clip[perm.z].w, 1.0 / clip[perm.w].w);
+            // Screen-space parameters, two ratios over one denominator:
+            //   class 1, d inside triangle abc: the barycentrics of d,
+            //     la = [bd x cd] / [ba x ca], lb = [cd x ad] / [ba x ca];
+            //   class 2, segments ab and cd cross (each gets ITS OWN
+            //     parameter; the flaw of VTK and DiffTetVR is to reuse one):
+            //     u = [ca x cd] / [ab x cd], v = [ca x ab] / [ab x cd];
+            //   class 3, d on segment ab: u = (d - a).ab / ab.ab.
+            const bool c1 = cls == 1u, c2 = cls == 2u, c3 = cls == 3u;
+            const vec2 ab = pb - pa;
+            const vec2 x1 = c1 ? pb - pd : pc - pa, y1 = c1 ? pc - pd : pd - pc;
+            const vec2 x2 = c1 ? pc - pd : pc - pa, y2 = c1 ? pa - pd : ab;
+            const float n1 = c3 ? dot(pd - pa, ab) : cross2(x1, y1);
+            const float n2 = cross2(x2, y2);
+            const float den = c3 ? dot(ab, ab) : cross2(ab, c1 ? pc - pa : pd - pc);
+            const float q1 = n1 / den, q2 = n2 / den;
+            // World-space (perspective-correct) weights: screen weights
+            // divided by clip w, renormalised. Class 1 weighs a, b, c by
+            // (la, lb, 1 - la - lb); classes 2 and 3 weigh a, b by (1 - u, u),
+            // and class 2 also c, d by (1 - v, v).
+            const float u = clamp(q1, 0.0, 1.0), v = clamp(q2, 0.0, 1.0);
+            const vec3 sw = c1 ? vec3(q1, q2, 1.0 - q1 - q2) : vec3(1.0 - u, u, 0.0);
+            vec3 wabc = sw * iw.xyz;
+            wabc /= (wabc.x + wabc.y + wabc.z);
+            const vec2 wcd = vec2((1.0 - v) * iw.z, v * iw.w);
+            const float tcd = wcd.y / (wcd.x + wcd.y);
+            // The thick segment's two ends as weights on (A, B, C, D):
+            //   class 1: D to (la, lb, lc, 0); class 2: (1 - tab, tab, 0, 0)
+            //   to (0, 0, 1 - tcd, tcd); class 3: D to (1 - tab, tab, 0, 0);
+            //   class 4: A to B.
+            const vec4 w_ab = vec4(wabc.x, wabc.y, 0.0, 0.0);
+            const vec4 w0 = c2 ? w_ab : (c1 || c3 ? vec4(0.0, 0.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 0.0));
+            const vec4 w1 = c1 ? vec4(wabc, 0.0)
+                          : c2 ? vec4(0.0, 0.0, 1.0 - tcd, tcd)
+                          : c3 ? w_ab : vec4(0.0, 1.0, 0.0, 0.0);
+            const vec2 params = c1 ? wabc.xy : c2 ? vec2(wabc.y, tcd) : c3 ? vec2(wabc.y, 0.0) : vec2(0.0);
+            // X0, and dX = X1 - X0 from vertex differences,
+            // sum (w1_k - w0_k) (V_k - D) (the weight differences sum to 0),
+            // so that it carries eps * (tet size) rather than eps * (distance
+            // from the origin); the scalars at both ends.
+            const vec3 X0 = w0.x * A + w0.y * B + w0.z * C + w0.w * D;
+            const vec4 dw = w1 - w0;
+            const vec3 dX = dw.x * (A - D) + dw.y * (B - D) + dw.z * (C - D);
+            const float s0 = dot(w0, Sp), s1 = dot(w1, Sp);
             geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
             key = depth;
             slot = cls;
