@@ -108,7 +108,8 @@ file(GLOB PTVK_GPU_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/engine/image/*.cpp
      ${CMAKE_SOURCE_DIR}/engine/reference/*.cpp
      ${CMAKE_SOURCE_DIR}/engine/metrics/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/render/*.cpp)
+     ${CMAKE_SOURCE_DIR}/engine/render/*.cpp
+     ${CMAKE_SOURCE_DIR}/engine/stress/*.cpp)
 add_library(ptvk_engine STATIC ${PTVK_GPU_SOURCES} ${PTVK_SHADER_DIR}/ShaderBlobs.cpp)
 add_dependencies(ptvk_engine ptvk_shaders)
 target_include_directories(ptvk_engine PRIVATE ${PTVK_SHADER_DIR})

@@ -11,12 +11,22 @@ layout(set = 0, binding = BIND_GEOM, rgba32f) writeonly uniform image2D geom_ima
 layout(set = 0, binding = BIND_KEY, r32f) writeonly uniform image2D key_image;
 layout(std430, set = 0, binding = BIND_COUNTERS) buffer Counters { uint class_counts[PT_COUNTER_SLOTS]; };
 
-// Zero-test tolerance relative to the squared projected size: a cross
-// product is "0" when |c| <= tol * S^2, S the longest projected edge. The
-// ratio is scale invariant, so a tet viewed exactly edge-on reads as class
-// 3 or 4 whatever its size or distance; float rounding of the projection is
-// about 1e-7 * S^2, well inside the default 1e-6.
+// Zero-test tolerance: a cross product is "0" when
+//   |c| <= ZERO_TOLERANCE * S^2 + 16 eps (|p|max + 1) S,
+// S the longest projected edge, |p|max the largest NDC coordinate of the
+// four. The first term is scale invariant (a tet seen edge-on reads as
+// class 3 or 4 whatever its size); the second is what float rounding
+// really is: each p = clip.xy / clip.w carries a few eps * (|p| + 1)
+// (the division, and the transform's terms of NDC size ~1), so a difference
+// of two carries twice that and a cross product of two such edges 4 eps
+// (|p| + 1) S. Off the screen centre that is far above 1e-6 S^2 for a small
+// tet (S = 5e-4 at a 4K pixel, |p| = 0.9: 3e-11 against 2.5e-13), and exact
+// degeneracies of axis-aligned grids became class 1/2 slivers (CpuClassifier
+// uses the same formula; the stress suite's "edge-on grid off-centre, 4K").
 layout(constant_id = 0) const float ZERO_TOLERANCE = 1e-6;
+// Stress-suite mutant (PtMutant::zero_tolerance_s2), 0 in every normal
+// render: bit 1 = the S^2 term alone.
+layout(constant_id = 1) const uint MUTANT = 0u;
 
 float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
 int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); }
@@ -42,6 +52,8 @@ void main() {
         clip[i] = frame.view_proj * vec4(P[i], 1.0);
         // A vertex at or behind the near plane cannot be projected: the tet
         // is marked for the near-plane path (class 5) instead of being dropped.
+        // (One definition with CpuClassifier: in front of the near plane,
+        // clip z < 0, or at or behind the eye, w <= 0.)
         behind = behind || clip[i].z < 0.0 || clip[i].w <= 0.0;
         p[i] = clip[i].xy / clip[i].w;
     }
@@ -54,17 +66,19 @@ void main() {
         return;
     }
 
-    float size2 = 0.0;
-    for (int i = 0; i < 4; ++i)
+    float size2 = 0.0, pmax = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        pmax = max(pmax, max(abs(p[i].x), abs(p[i].y)));
         for (int j = i + 1; j < 4; ++j) {
             const vec2 e = p[j] - p[i];
             size2 = max(size2, dot(e, e));
         }
-    const float tol = ZERO_TOLERANCE * size2;
-    const int t1 = ternary(cross2(p[1] - p[0], p[2] - p[0]), tol);
-    const int t2 = ternary(cross2(p[1] - p[0], p[3] - p[0]), tol);
-    const int t3 = ternary(cross2(p[2] - p[0], p[3] - p[0]), tol);
-    const int t4 = ternary(cross2(p[1] - p[2], p[1] - p[3]), tol);
+    }
+    const float tol = ZERO_TOLERANCE * size2 +
+                      ((MUTANT & 1u) != 0u ? 0.0 : 16.0 * PT_FLOAT_EPS * (pmax + 1.0) * sqrt(size2));
+    const vec4 cr = vec4(cross2(p[1] - p[0], p[2] - p[0]), cross2(p[1] - p[0], p[3] - p[0]),
+                         cross2(p[2] - p[0], p[3] - p[0]), cross2(p[1] - p[2], p[1] - p[3]));
+    const int t1 = ternary(cr.x, tol), t2 = ternary(cr.y, tol), t3 = ternary(cr.z, tol), t4 = ternary(cr.w, tol);
     const uint index = uint(27 * t1 + 9 * t2 + 3 * t3 + t4);
     const uint word = case_words[index / 4u][index % 4u];
     const uint cls = case_class(word);
@@ -101,9 +115,12 @@ void main() {
         X0 = mix(P[a], P[b], params.x);
         X1 = mix(P[c], P[d], params.y);
     } else if (cls == 3u) {
-        const vec2 r = p[b] - p[a];
-        const float u = clamp(dot(p[d] - p[a], r) / dot(r, r), 0.0, 1.0);
-        params = vec2(world_param(u, clip[a].w, clip[b].w), 0.0);
+        // Where line cd meets ab, from the affine dependency f = (c4, -c3,
+        // c2, -c1) of the four points, perspective corrected: t = f_b w_a /
+        // (f_b w_a + f_a w_b), exactly CpuClassifier's (one definition).
+        const vec4 f = vec4(cr.w, -cr.z, cr.y, -cr.x);
+        const float num = f[b] * clip[a].w, den = num + f[a] * clip[b].w;
+        params = vec2(den != 0.0 ? clamp(num / den, 0.0, 1.0) : 0.5, 0.0);
         X0 = P[d];
         X1 = mix(P[a], P[b], params.x);
     } else {

@@ -20,7 +20,21 @@ layout(set = 0, binding = BIND_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 // The near-plane path (class 5) is compiled in only when the frame has such
 // tets: llvmpipe pays for its loops in every fragment otherwise.
 layout(constant_id = 0) const bool NEAR_PATH = false;
+// Deliberate defects for the stress suite's mutants only (PtMutant in
+// engine/render/PtRenderer.hpp); 0 in every normal render. Bits: 1 = the psi
+// table without its tail (clamped at its edge), 2 = 1 - exp(-x), 1 - psi
+// and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped.
+layout(constant_id = 1) const uint MUTANT = 0u;
 layout(location = 0) out vec4 out_color;
+
+// 1 - exp(-x) for x >= 0 without cancellation: in float, 1 - exp(-x) is 0
+// below x ~ 3e-8 and moves in steps of 6e-8 (50% error at x = 1e-7). Below
+// x = 1e-2 the series x - x^2/2 + x^3/6 is used: its first dropped term,
+// x^4/24, is below 4.2e-8 of x there.
+float one_minus_exp(float x) {
+    if ((MUTANT & 2u) == 0u && x < 1e-2) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
+    return 1.0 - exp(-x);
+}
 
 // Texel centres: texel i holds the TF at u = i / (N - 1). The coordinate's
 // scale and bias come precomputed (PtFrame.tf_texcoord): llvmpipe pays a
@@ -32,6 +46,53 @@ vec4 tf_lookup(float s) {
     t.a *= frame.tf_range.z;  // opacity scale
     return t;
 }
+
+#if PT_PREINTEGRATED
+// Psi(a, b) (front a, back b) from the table; past a + b = PSI_TAIL_DEPTH
+// the exact rescaling t = k u of the integral (PsiTable::lookup, which
+// derives it): Psi(a, b) = k Psi(k a, k a + k^2 (b - a)) + O(e^-20), so the
+// table is read where it is accurate instead of clamping at its last texel
+// (optical depth psi_size - 1).
+const float PSI_TAIL_DEPTH = 40.0;
+float psi_lookup(float a, float b) {
+    float k = 1.0;
+    if ((MUTANT & 1u) == 0u && a + b > PSI_TAIL_DEPTH) {
+        k = PSI_TAIL_DEPTH / (a + sqrt(a * a + PSI_TAIL_DEPTH * (b - a)));
+        const float ka = k * a;
+        b = ka + k * k * (b - a);
+        a = ka;
+    }
+    const float n = float(frame.psi_size);
+    const vec2 gamma = vec2(b / (1.0 + b), a / (1.0 + a));  // x = back (column), y = front (row)
+    return k * textureLod(psi_texture, (gamma * n + 0.5) / n, 0.0).r;
+}
+
+// The segment's front and back colour weights (OpticalModel.hpp): 1 - psi
+// and psi - zeta, alpha = 1 - zeta their sum. For a half depth q = (a+b)/2
+// below 1e-2 all three come from series (float 1 - psi and 1 - zeta lose
+// every digit below q ~ 1e-7): with E(t) = a t + d t^2/2, d = b - a,
+// 1 - psi = int_0^1 (1 - e^-E) = I1 - I2/2 + I3/6 - ..., I_m = int E^m:
+//   I1 = a/2 + d/6, I2 = a^2/3 + a d/4 + d^2/20,
+//   I3 = a^3/4 + 3 a^2 d/10 + a d^2/8 + d^3/56;
+// since E <= max(a, b) <= 2q, the first dropped term I4/24 <= (2q)^4/24
+// is below 2 q^3 = 2e-6 of 1 - psi >= q/3 (and alpha's series error is
+// below 4.2e-8 relative, one_minus_exp).
+vec2 segment_weights(float a, float b) {
+    const float q = 0.5 * (a + b);
+    if ((MUTANT & 2u) == 0u && q < 1e-2) {
+        const float d = b - a;
+        const float i1 = a * 0.5 + d * (1.0 / 6.0);
+        const float i2 = a * a * (1.0 / 3.0) + a * d * 0.25 + d * d * 0.05;
+        const float i3 = a * a * a * 0.25 + a * a * d * 0.3 + a * d * d * 0.125 + d * d * d * (1.0 / 56.0);
+        const float front = i1 - 0.5 * i2 + i3 * (1.0 / 6.0);
+        const float alpha = one_minus_exp(q);
+        return vec2(front, max(alpha - front, 0.0));
+    }
+    const float zeta = exp(-q);
+    const float psi = psi_lookup(a, b);
+    return vec2(1.0 - psi, psi - zeta);
+}
+#endif
 
 // Exact ray / tet intersection for class-5 (near-plane) tets: the ray
 // starts on the near plane at `origin` and goes along `dir` (unit length);
@@ -51,7 +112,9 @@ bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out
         vec3 n = cross(b - a, c - a);
         if (dot(n, P[f] - a) > 0.0) n = -n;
         const float dn = dot(n, dir), dist = dot(n, a - origin);
-        if (abs(dn) < 1e-30) {
+        // Parallel to the face within rounding: |dn| below a few ulps of
+        // |n| (dir has unit length), a threshold that scales with the mesh.
+        if (abs(dn) <= 4.0 * PT_FLOAT_EPS * length(n)) {
             if (dist < 0.0) return false;
             continue;
         }
@@ -61,8 +124,11 @@ bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out
     }
     if (!(t1 > t0)) return false;
     // Scalars by barycentric coordinates of the two end points.
-    const float vol = dot(P[1] - P[0], cross(P[2] - P[0], P[3] - P[0]));
-    if (abs(vol) < 1e-30) return false;
+    const vec3 e1 = P[1] - P[0], e2 = P[2] - P[0], e3 = P[3] - P[0];
+    const float vol = dot(e1, cross(e2, e3));
+    // Flat within rounding of the triple product (a few ulps of the edge
+    // lengths' product): scale invariant, unlike an absolute 1e-30.
+    if (abs(vol) <= 8.0 * PT_FLOAT_EPS * length(e1) * length(e2) * length(e3)) return false;
     float s_end[2];
     for (int k = 0; k < 2; ++k) {
         const vec3 x = origin + (k == 0 ? t0 : t1) * dir;
@@ -108,6 +174,7 @@ void main() {
     float dz = abs(v_ray.z) * inv_rw;
     float l = dz * length(ray);  // world units: the view is rigid
     if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET) {
+        if ((MUTANT & 4u) != 0u) discard;
         // Near-plane tets: the ray from this pixel's point on the near
         // plane. Its direction is rotated from eye space, never taken as
         // the near-plane point minus the eye, which cancels catastrophically
@@ -155,17 +222,14 @@ void main() {
     const vec4 tf = tf_lookup(sf);
     const vec4 tb = tf_lookup(sb);
     const float a = tf.a * l, b = tb.a * l;
-    const float zeta = exp(-0.5 * (a + b));
-    const float n = float(frame.psi_size);
-    const vec2 gamma = vec2(b / (1.0 + b), a / (1.0 + a));  // x = back (column), y = front (row)
-    const float psi = texture(psi_texture, (gamma * n + 0.5) / n).r;
-    const vec3 c = tf.rgb * (1.0 - psi) + tb.rgb * (psi - zeta);
-    out_color = vec4(max(c, vec3(0.0)), 1.0 - zeta);
+    vec2 w = segment_weights(a, b);  // (front, back) weights; alpha = their sum
+    const vec3 c = tf.rgb * w.x + tb.rgb * w.y;
+    out_color = vec4(max(c, vec3(0.0)), w.x + w.y);
 #else
     // The paper's average colouring: TF at the mean scalar, alpha from the
     // thickness (Section 3.3).
     const vec4 t = tf_lookup(0.5 * (sf + sb));
-    const float alpha = 1.0 - exp(-t.a * l);
+    const float alpha = one_minus_exp(t.a * l);
     out_color = vec4(t.rgb * alpha, alpha);
 #endif
 }

@@ -25,5 +25,8 @@ uint case_class(uint word) { return word & PT_CLASS_MASK; }
 // Vertex k (0..3 = a, b, c, d) of the case permutation.
 uint case_vertex(uint word, uint k) { return (word >> (PT_ORDER_SHIFT + 2u * k)) & 3u; }
 
+// Unit roundoff of float (2^-24): rounding thresholds are multiples of it.
+const float PT_FLOAT_EPS = 5.9604645e-8;
+
 // Sentinel of the flat tet-id varying: a regular fan fragment.
 const uint PT_NO_NEAR_TET = 0xffffffffu;

@@ -137,7 +137,7 @@ struct PtFrame {
     mat4 view;          // world (recentred) -> eye
     mat4 proj;          // eye -> clip (Vulkan depth 0..1)
     vec4 eye_ortho;     // xyz = eye position (recentred world), w = 1 if orthographic
-    vec4 tf_range;      // x = scalar min, y = 1/(max-min), z = opacity scale, w unused (the texel count is in tf_texcoord)
+    vec4 tf_range;      // u = (s - x) * y maps a vertex scalar to [0, 1] of the TF domain: (0, 1), as scalars are uploaded normalised in double; z = opacity scale, w unused
     uint tet_count;
     uint grid_width;
     uint visible_count;

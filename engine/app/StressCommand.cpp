@@ -1,8 +1,9 @@
 // `ptvk stress [--filter TEXT] [-o results.json]`: runs the numerical
-// stability suite (app/StressSuite.hpp) and prints one row per case. Exits
-// non-zero when any case fails.
+// stability suite (engine/stress) and prints one row per case, the case's
+// error and its mutant's side by side. Exits non-zero when any case fails,
+// a mutant that passes its case's checks included.
 #include "app/Cli.hpp"
-#include "app/StressSuite.hpp"
+#include "stress/StressRunner.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,24 +14,71 @@ namespace ptvk::app {
 
 namespace {
 
+using stress::StressOutcome;
+using stress::StressResult;
+
+std::string verdict(const StressResult& r) {
+    if (!r.outcome.passed) return "FAIL: " + r.outcome.failure;
+    if (r.mutant_name && r.mutant.passed) return "FAIL: the mutant passes";
+    return "pass";
+}
+
+nlohmann::json outcome_json(const StressOutcome& o) {
+    return {{"max_error", o.max_error}, {"rmse", o.rmse}, {"bound", o.bound}, {"passed", o.passed},
+            {"worst_pixel", {o.worst_x, o.worst_y}}, {"detail", o.detail},
+            {"failure", o.failure}, {"nonfinite", o.nonfinite}, {"min_alpha", o.min_alpha},
+            {"max_alpha", o.max_alpha}, {"warning", o.warning}};
+}
+
+nlohmann::json result_json(const StressResult& r) {
+    nlohmann::json j = {{"group", r.group},
+                        {"name", r.name},
+                        {"tets", r.tets},
+                        {"max_error", r.outcome.max_error},
+                        {"rmse", r.outcome.rmse},
+                        {"bound", r.outcome.bound},
+                        {"passed", r.pass()},
+                        {"why", r.why},
+                        {"exact", r.exact},
+                        {"case", outcome_json(r.outcome)},
+                        {"pt_ms", r.pt_ms},
+                        {"reference_ms", r.reference_ms}};
+    if (r.outcome.nonfinite) j["nonfinite"] = r.outcome.nonfinite;
+    if (!r.outcome.warning.empty()) j["warning"] = r.outcome.warning;
+    if (r.mutant_name)
+        j["mutant"] = {{"name", *r.mutant_name},
+                       {"max_error", r.mutant.max_error},
+                       {"failed", !r.mutant.passed},
+                       {"failure", r.mutant.failure},
+                       {"detail", r.mutant.detail}};
+    else
+        j["mutant"] = nullptr;
+    return j;
+}
+
 Result<int> run_stress(const CommonArgs& a) {
     const std::string filter = extra_value(a, "--filter");
     PTVK_TRY(auto device, vk::Device::create(device_options(a)));
     std::vector<StressResult> results;
-    std::printf("| group | case | tets | max err | RMSE | NaN/Inf | min alpha | max alpha | bound | result | why this bound |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
+    std::printf("| group | case | tets | max err | RMSE | bound | mutant | mutant err | result | why this bound |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---|---:|---|---|\n");
     std::fflush(stdout);
     int failures = 0;
-    for (const StressCase& c : stress_cases()) {
+    for (const stress::StressCase& c : stress::stress_cases()) {
         if (!filter.empty() && (c.group + " " + c.name).find(filter) == std::string::npos) continue;
-        auto run = run_stress_case(*device, c);
+        auto run = stress::run_stress_case(*device, c);
         if (!run) return Error{"stress case '" + c.name + "': " + run.error().message};
         StressResult r = std::move(*run);
-        failures += r.pass ? 0 : 1;
-        std::printf("| %s | %s | %zu | %.3g | %.3g | %llu | %.4g | %.4g | %s | %s | %s |\n", r.group.c_str(),
-                    r.name.c_str(), r.tets, r.max_error, r.rmse, static_cast<unsigned long long>(r.nonfinite),
-                    r.min_alpha, r.max_alpha, c.exact_zero ? "exactly 0" : (std::to_string(r.bound).c_str()),
-                    r.pass ? "pass" : ("FAIL: " + r.failure).c_str(), r.why.c_str());
+        failures += r.pass() ? 0 : 1;
+        char bound[32], merr[32];
+        std::snprintf(bound, sizeof bound, "%.3g", r.outcome.bound);
+        std::snprintf(merr, sizeof merr, "%.3g", r.mutant.max_error);
+        std::printf("| %s | %s | %zu | %.3g | %.3g | %s | %s | %s | %s | %s |\n", r.group.c_str(), r.name.c_str(),
+                    r.tets, r.outcome.max_error, r.outcome.rmse, r.exact ? "exactly 0" : bound,
+                    r.mutant_name ? r.mutant_name->c_str() : "none (exact)",
+                    r.mutant_name ? (std::string(merr) + (r.mutant.passed ? " (passes!)" : " (fails)")).c_str() : "-",
+                    verdict(r).c_str(), r.why.c_str());
+        if (!r.outcome.warning.empty()) std::printf("|   | warning: %s |\n", r.outcome.warning.c_str());
         std::fflush(stdout);
         results.push_back(std::move(r));
     }
@@ -40,11 +88,9 @@ Result<int> run_stress(const CommonArgs& a) {
         nlohmann::json j;
         j["device"] = device->info().name;
         j["driver"] = device->info().driver_info;
-        for (const auto& r : results)
-            j["cases"].push_back({{"group", r.group}, {"name", r.name}, {"tets", r.tets}, {"max_error", r.max_error},
-                                  {"rmse", r.rmse}, {"nonfinite", r.nonfinite}, {"min_alpha", r.min_alpha},
-                                  {"max_alpha", r.max_alpha}, {"bound", r.bound}, {"why", r.why}, {"pass", r.pass},
-                                  {"failure", r.failure}, {"pt_ms", r.pt_ms}, {"reference_ms", r.reference_ms}});
+        j["cases"] = nlohmann::json::array();
+        for (const auto& r : results) j["cases"].push_back(result_json(r));
+        j["summary"] = {{"cases", results.size()}, {"failed", failures}};
         std::ofstream f(a.output);
         f << j.dump(2) << "\n";
         if (!f) return Error{a.output + ": cannot write"};

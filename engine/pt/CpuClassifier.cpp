@@ -59,7 +59,7 @@ std::uint32_t gpu_word(const CpuTetClass& c) {
 }
 
 CpuTetClass classify_tet(const std::array<glm::dvec3, 4>& world, const std::array<double, 4>& scalar,
-                         const CpuCamera& cam, double zero_tol) {
+                         const CpuCamera& cam, double zero_tol, double unit_roundoff) {
     CpuTetClass r{};
     const glm::dvec3 centroid = 0.25 * (world[0] + world[1] + world[2] + world[3]);
     const double s_mean = 0.25 * (scalar[0] + scalar[1] + scalar[2] + scalar[3]);
@@ -79,7 +79,7 @@ CpuTetClass classify_tet(const std::array<glm::dvec3, 4>& world, const std::arra
         const glm::dvec4 clip = pv * glm::dvec4(world[k], 1.0);
         // !(w > 0) also catches NaN. On or behind the eye plane the divide
         // mirrors the point, so the tests would be wrong: near-plane path.
-        if (!(clip.w > 0.0)) return r;
+        if (!(clip.w > 0.0) || clip.z < 0.0) return r;
         w[k] = clip.w;
         p[k] = glm::dvec2(clip.x, clip.y) / clip.w;
         // A w barely above 0 can overflow NDC: equally a near-plane matter.
@@ -87,11 +87,14 @@ CpuTetClass classify_tet(const std::array<glm::dvec3, 4>& world, const std::arra
     }
 
     double s2 = 0.0;  // S^2: the longest projected edge, squared
-    for (std::size_t i = 0; i < 4; ++i)
+    double pmax = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+        pmax = std::max({pmax, std::abs(p[i].x), std::abs(p[i].y)});
         for (std::size_t j = i + 1; j < 4; ++j) {
             const glm::dvec2 e = p[j] - p[i];
             s2 = std::max(s2, glm::dot(e, e));
         }
+    }
     if (!std::isfinite(s2)) return r;
 
     // The four tests exactly as written in ptvk_shared.h, so the GPU shader
@@ -99,7 +102,7 @@ CpuTetClass classify_tet(const std::array<glm::dvec3, 4>& world, const std::arra
     const glm::dvec2 v1 = p[1] - p[0], v2 = p[2] - p[0], v3 = p[3] - p[0];
     const glm::dvec2 v4 = p[1] - p[2], v5 = p[1] - p[3];
     const std::array<double, 4> c = {cross2(v1, v2), cross2(v1, v3), cross2(v2, v3), cross2(v4, v5)};
-    const double eps = zero_tol * s2;
+    const double eps = zero_tol * s2 + 16.0 * unit_roundoff * (pmax + 1.0) * std::sqrt(s2);
     r.index = case_index(tolerant_sign(c[0], eps), tolerant_sign(c[1], eps), tolerant_sign(c[2], eps),
                          tolerant_sign(c[3], eps));
     r.word = s2 > 0.0 ? case_table()[r.index] : 0u;

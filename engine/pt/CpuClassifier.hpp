@@ -63,8 +63,16 @@ struct CpuTetClass {
 // projection of negligible area. Discarded (word 0) and near-plane tets keep a
 // finite key (the centroid's) and front = back = centroid, thickness 0, so the
 // output never holds a NaN; the GPU marks discarded tets with a NaN key instead.
+//
+// One definition with the GPU (classify.frag): the tolerance also carries
+// the rounding of the projection, 16 u (|p|max + 1) S with u the unit
+// roundoff of the arithmetic the GPU classifies in (float; see the
+// shader's comment for the derivation), and a vertex in front of the near
+// plane (clip z < 0) sends the tet to the near-plane path as w <= 0 does.
+// unit_roundoff = 0 leaves the scale-invariant term alone.
+inline constexpr double kGpuUnitRoundoff = 1.0 / (1 << 24);
 CpuTetClass classify_tet(const std::array<glm::dvec3, 4>& world, const std::array<double, 4>& scalar,
-                         const CpuCamera& cam, double zero_tol);
+                         const CpuCamera& cam, double zero_tol, double unit_roundoff = kGpuUnitRoundoff);
 
 // The sort key of a world point: distance to the eye under perspective,
 // eye-space depth under ortho (larger is farther), as in PT_KEY.

@@ -215,4 +215,20 @@ double PsiTable::sample(double a, double b) const {
     return (1.0 - ty) * ((1.0 - tx) * v00 + tx * v01) + ty * ((1.0 - tx) * v10 + tx * v11);
 }
 
+double PsiTable::tail_scale(double a, double b) {
+    // (b - a) k^2 + 2 a k - M = 0 with M = kTailDepth; the root
+    // k = M / (a + sqrt(a^2 + M (b - a))) adds positive terms only: with
+    // b > M - a, a^2 + M (b - a) > a^2 + M (M - 2a) = (a - M)^2 >= 0.
+    return kTailDepth / (a + std::sqrt(a * a + kTailDepth * (b - a)));
+}
+
+double PsiTable::lookup(double a, double b) const {
+    if (!(a >= 0.0) || !(b >= 0.0)) return kNaN;
+    if (!(a + b > kTailDepth)) return sample(a, b);
+    const double k = tail_scale(a, b);
+    if (!(k > 0.0)) return 0.0;  // a^2 overflowed: Psi is below 1e-150 there
+    const double ka = k * a;
+    return k * sample(ka, ka + k * k * (b - a));
+}
+
 }  // namespace ptvk

@@ -78,6 +78,25 @@ public:
     // what the fragment shader computes.
     double sample(double a, double b) const;
 
+    // Psi(a, b) as the fragment shader evaluates it (fan_common.glsl,
+    // psi_lookup): sample() where a + b <= kTailDepth, and past it the exact
+    // rescaling t = k u of the integral,
+    //   Psi(a, b) = k Psi(k a, k a + k^2 (b - a)) + E,  0 <= E <= e^{-kTailDepth/2},
+    // with k chosen so the rescaled depths sum to kTailDepth: the table is
+    // read where it is accurate (below 2e-4 relative) instead of clamping
+    // at its last texel (optical depth size - 1), which for a transparent
+    // front and b = 5000 gives Psi(0, 511) = 0.055 instead of 0.018.
+    // Why E is that small: for k < 1 the integrand of the rescaled form is
+    // decreasing on [1, 1/k] (its slope -a' + (a' - b') u <= 0 there, as
+    // b >= 0), so the part past u = 1 is at most (1/k - 1) exp(-(a'+b')/2),
+    // times k: below e^{-20} = 2e-9.
+    double lookup(double a, double b) const;
+    static constexpr double kTailDepth = 40.0;
+    // The rescaling factor k for depths (a, b) with a + b > kTailDepth: the
+    // positive root of (b - a) k^2 + 2 a k - kTailDepth = 0, written without
+    // cancellation.
+    static double tail_scale(double a, double b);
+
     // x = g/(1-g): g = 1 gives +inf.
     static double gamma_to_x(double g);
     // g = x/(1+x): x = +inf gives 1.

@@ -34,6 +34,7 @@ static double ms_since(Clock::time_point t0) {
 struct PtRenderer::Impl {
     vk::Device* device = nullptr;
     Scene scene;
+    PtMutant mutant;  // the stress suite's deliberate defects (none in a normal render)
     std::uint32_t tet_count = 0;
     std::uint32_t grid_w = 1, grid_h = 1;
     glm::dvec3 origin{0.0};
@@ -183,7 +184,10 @@ Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
     d.fragment_shader = std::string(preint ? "fan_preint" : "fan_average") + (context ? "_context" : "") + ".frag";
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
-    d.fragment_spec.values = {near_path ? 1u : 0u};
+    // Constant 1 of the fragment stage: the stress-suite mutant bits (fan_common.glsl).
+    const std::uint32_t mutant_bits = (mutant.psi_no_tail ? 1u : 0u) | (mutant.plain_float_exp ? 2u : 0u) |
+                                      (mutant.near_path_off ? 4u : 0u);
+    d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format};
     d.premultiplied_blend = true;
@@ -288,7 +292,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(mesh.vertex_count()) +
                      " vertices) needs storage buffers larger than the " + std::to_string(max_range) +
                      "-byte maxStorageBufferRange of '" + device->info().name + "'"};
-    origin = mesh.bounds().center();
+    origin = mutant.no_recentre ? glm::dvec3(0.0) : mesh.bounds().center();
     const auto domain = tf_domain(mesh.scalar_range());
     scalar_lo = domain[0];
     scalar_hi = domain[1];
@@ -320,9 +324,16 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         const std::vector<float> pos = to_device_positions(mesh, origin);
         const auto& sv = mesh.scalar();
         std::vector<float> v(mesh.vertex_count() * 4, 0.0f);
+        // Scalars normalised to the TF domain in double, u = (s - lo) / (hi -
+        // lo), then rounded once: a raw float scalar of 1e6 + x moves in
+        // steps of 1/16, so a range of 1 at that offset would reach the TF in
+        // 16 steps (the stress suite's "scalar offset 1e6, range 1").
+        // PtFrame.tf_range maps u to the texture as the identity then.
+        const double inv_range = 1.0 / (scalar_hi - scalar_lo);
         for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
             for (int k = 0; k < 3; ++k) v[4 * i + k] = pos[3 * i + k];
-            v[4 * i + 3] = i < sv.size() ? static_cast<float>(sv[i]) : 0.0f;
+            const double si = i < sv.size() ? sv[i] : 0.0;
+            v[4 * i + 3] = static_cast<float>(mutant.raw_scalars ? si : (si - scalar_lo) * inv_range);
         }
         PTVK_CHECK_OK(upload_buffer(vertices, v.data(), v.size() * sizeof(float), ssbo, "mesh"));
         // Degenerate tets (a repeated vertex, or zero volume by the double-
@@ -395,6 +406,18 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                                       {VK_IMAGE_TYPE_2D, color_format, scene.image.width, scene.image.height,
                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                                       "framebuffer"));
+    // Linear filtering of R32F (psi) and RGBA32F (TF) is optional in Vulkan:
+    // without it the samplers would silently read garbage or nearest texels.
+    for (auto [fmt, what] : {std::pair{VK_FORMAT_R32G32B32A32_SFLOAT, "RGBA32F (transfer function texture)"},
+                             std::pair{VK_FORMAT_R32_SFLOAT, "R32F (psi table)"}}) {
+        if (fmt == VK_FORMAT_R32_SFLOAT && !uses("psi")) continue;
+        VkFormatProperties fp{};
+        vkGetPhysicalDeviceFormatProperties(device->physical(), fmt, &fp);
+        if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
+            return Error{"'" + device->info().name + "' cannot filter " + what +
+                         " images linearly (VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT, optional in Vulkan); "
+                         "PT needs it"};
+    }
     PTVK_TRY(sampler, vk::create_linear_clamp_sampler(*device));
     if (opaque) {
         // All meshes in one buffer pair, recentred like the tet mesh (in
@@ -464,8 +487,13 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
                                                 "psi_table"));
         // Row-major [front][back]: image row y = front, column x = back,
-        // exactly as fan_common.glsl samples it (PTINT transposes this).
-        PTVK_CHECK_OK(upload_image(psi_texture, psi.data().data(), psi.data().size() * sizeof(float),
+        // exactly as fan_common.glsl samples it (PTINT transposes this,
+        // which the stress suite's psi_transposed mutant reproduces).
+        std::vector<float> texels = psi.data();
+        if (mutant.psi_transposed)
+            for (std::uint32_t i = 0; i < n; ++i)
+                for (std::uint32_t j = 0; j < n; ++j) texels[std::size_t(i) * n + j] = psi.at(j, i);
+        PTVK_CHECK_OK(upload_image(psi_texture, texels.data(), texels.size() * sizeof(float),
                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
         set->write_sampled_image(sh::BIND_PSI, psi_texture.view(), sampler);
     }
@@ -502,7 +530,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
         float tol = static_cast<float>(scene.render.zero_tolerance);
         std::uint32_t bits;
         std::memcpy(&bits, &tol, 4);
-        d.fragment_spec.values = {bits};
+        d.fragment_spec.values = {bits, mutant.zero_tolerance_s2 ? 1u : 0u};
         PTVK_TRY(classify_pipeline, vk::create_graphics_pipeline(*device, d));
     }
     PTVK_TRY(draw_pipeline, make_draw_pipeline(false));
@@ -567,6 +595,9 @@ Result<void> PtRenderer::Impl::sort_on_cpu(FrameStats& st, shared::PtFrame& f, s
     st.readback_ms = ms_since(t0);
     t0 = Clock::now();
     sorter->sort(keys_host, order_host);
+    // Stress-suite mutant: one bucket, i.e. the visible tets in index order.
+    if (mutant.one_bucket_sort) std::sort(order_host.begin(), order_host.end());
+    if (mutant.reversed_sort) std::reverse(order_host.begin(), order_host.end());
     st.sort_ms = ms_since(t0);
     st.sorter = std::string(sorter->name());
     st.visible = static_cast<std::uint32_t>(order_host.size());
@@ -602,7 +633,11 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     put(f.view_proj, cam.proj * cam.view);
     f.eye_ortho = {float(cam.eye.x), float(cam.eye.y), float(cam.eye.z), cam.ortho ? 1.0f : 0.0f};
     const auto tf = m.scene.tf;
-    f.tf_range = {float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale), 0.0f};
+    // Scalars arrive normalised to [0, 1] of the TF domain (build()); the
+    // raw_scalars mutant uploads them raw and normalises here, in float.
+    f.tf_range = m.mutant.raw_scalars
+                     ? sh::vec4{float(m.scalar_lo), float(1.0 / (m.scalar_hi - m.scalar_lo)), float(tf.opacity_scale), 0.0f}
+                     : sh::vec4{0.0f, 1.0f, float(tf.opacity_scale), 0.0f};
     f.tf_texcoord = {float(double(tf.resolution - 1) / tf.resolution), float(0.5 / tf.resolution), 0.0f, 0.0f};
     f.tet_count = m.tet_count;
     f.grid_width = m.grid_w;
@@ -835,10 +870,11 @@ PtRenderer::~PtRenderer() {
 }
 
 Result<std::unique_ptr<PtRenderer>> PtRenderer::create(vk::Device& device, const TetMesh& mesh, const Scene& scene,
-                                                      const GltfScene* context) {
+                                                      const GltfScene* context, const PtMutant& mutant) {
     auto impl = std::make_unique<Impl>();
     impl->device = &device;
     impl->scene = scene;
+    impl->mutant = mutant;
     if (mesh.tet_count() == 0) return Error{"the mesh has no tets"};
     if (mesh.tet_count() > 0xffffffffull / 2) return Error{"too many tets for 32-bit indices"};
     PTVK_CHECK_OK(impl->build(mesh, context));

@@ -473,8 +473,10 @@ TEST(CpuClassifier, ZeroToleranceIsScaleInvariant) {
             const dvec3 eye = t[2] + 2.0 * (t[2] - m) + 1e-7 * scale * n;
             const CpuCamera cam = {glm::lookAt(eye, centroid_of(t), up_for(t[2] - m)),
                                    glm::perspective(fovy, 1.0, 0.05 * scale, 100.0 * scale), eye, false};
-            const CpuTetClass loose = ptvk::classify_tet(t, kS, cam, 1e-7);
-            const CpuTetClass tight = ptvk::classify_tet(t, kS, cam, 2e-9);
+            // unit_roundoff 0: the scale-invariant term alone (the float
+            // rounding term is, by design, not invariant under zoom).
+            const CpuTetClass loose = ptvk::classify_tet(t, kS, cam, 1e-7, 0.0);
+            const CpuTetClass tight = ptvk::classify_tet(t, kS, cam, 2e-9, 0.0);
             SCOPED_TRACE("scale " + std::to_string(scale) + " fovy " + std::to_string(fovy));
             EXPECT_EQ(loose.cls, 3u);
             EXPECT_TRUE(tight.cls == 1 || tight.cls == 2) << tight.cls;

@@ -278,6 +278,67 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
     }
 }
 
+// Tets straddling the near plane (a vertex between the eye and the near
+// plane: clip w > 0 but clip z < 0, or behind the eye) go to the near-plane
+// path on the GPU and in the CPU classifier alike, and tets wholly beyond it
+// get the same class: one definition (issue 15, gap 5). Before, the CPU
+// sent a tet there only for w <= 0 and classified the rest.
+TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), depth(-0.6, 0.6), small(-0.3, 0.3);
+    TetMesh mesh;
+    const int n = 2000;
+    std::vector<double> values;
+    for (int t = 0; t < n; ++t) {
+        // Centres at view depths 0.4..1.6 in front of an eye at z = 3 looking
+        // down -z with the near plane at 1: many tets cross it.
+        const glm::dvec3 c(0.3 * u(rng), 0.3 * u(rng), 2.0 + depth(rng));
+        for (int k = 0; k < 4; ++k) {
+            mesh.positions.push_back(c + glm::dvec3(small(rng), small(rng), small(rng)));
+            values.push_back(0.5 + 0.5 * u(rng));
+        }
+        const auto b = static_cast<std::uint32_t>(4 * t);
+        mesh.tets.push_back({b, b + 1, b + 2, b + 3});
+    }
+    mesh.add_scalar("s", values);
+    Scene s = basic_scene(32, 32, Colouring::Average);
+    s.camera.projection = Projection::Perspective;
+    s.camera.eye = glm::dvec3(0.0, 0.0, 3.0);
+    s.camera.target = glm::dvec3(0.0, 0.0, 0.0);
+    s.camera.near_plane = 1.0;
+    s.camera.fov_y_deg = 60.0;
+    auto r = PtRenderer::create(*device, mesh, s);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+    ASSERT_TRUE((*r)->render(cam).ok());
+    auto cls = (*r)->read_classification();
+    ASSERT_TRUE(cls.ok()) << cls.error().message;
+    const CpuCamera cc{cam.view, cam.proj, cam.eye, cam.ortho};
+    int mismatches = 0, near_tets = 0, cpu_w_only = 0;
+    for (int t = 0; t < n; ++t) {
+        std::array<glm::dvec3, 4> v;
+        std::array<double, 4> sv;
+        bool w_nonpositive = false;
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec3 q = mesh.positions[mesh.tets[t][k]] - (*r)->origin();
+            v[k] = glm::dvec3(glm::vec3(q));
+            sv[k] = values[mesh.tets[t][k]];
+            w_nonpositive = w_nonpositive || !((cc.proj * cc.view * glm::dvec4(v[k], 1.0)).w > 0.0);
+        }
+        const CpuTetClass want = classify_tet(v, sv, cc, s.render.zero_tolerance);
+        std::uint32_t word;
+        std::memcpy(&word, &cls->geom[4 * t + 3], 4);
+        mismatches += (word & 7u) != want.cls ? 1 : 0;
+        near_tets += want.cls == ptvk::kClassNearPlane ? 1 : 0;
+        cpu_w_only += want.cls == ptvk::kClassNearPlane && !w_nonpositive ? 1 : 0;
+    }
+    EXPECT_EQ(mismatches, 0);
+    // The case exercises what it claims: tets in front of the near plane
+    // that the old w <= 0 rule would have classified.
+    EXPECT_GT(cpu_w_only, 100);
+    EXPECT_LT(near_tets, n);
+}
+
 // Leave out what the scene does not need: with average colouring there is
 // no psi table and no pre-integration pipeline, and the reverse.
 TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {

@@ -1,0 +1,73 @@
+#include "render/HalfFloatDrift.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace ptvk {
+
+namespace {
+
+// Projected area of a convex tet in pixels: every point of its shadow is
+// covered by exactly one front and one back face, so it is half the sum of
+// the faces' projected areas.
+double projected_area_px(const std::array<glm::dvec2, 4>& p) {
+    static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+    double sum = 0.0;
+    for (const auto& f : kFaces) {
+        const glm::dvec2 u = p[f[1]] - p[f[0]], v = p[f[2]] - p[f[0]];
+        sum += 0.5 * std::abs(u.x * v.y - u.y * v.x);
+    }
+    return 0.5 * sum;
+}
+
+}  // namespace
+
+HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
+                                        const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
+                                        const PtRenderer::Classification& cls, const std::vector<float>& rgba) {
+    HalfFloatDrift d;
+    const glm::dmat4 pv = cam.proj * cam.view;
+    const auto& s = mesh.scalar();
+    double area_sum = 0.0, alpha_area = 0.0;
+    for (std::size_t t = 0; t < mesh.tets.size() && 4 * t + 3 < cls.geom.size(); ++t) {
+        std::uint32_t word;
+        std::memcpy(&word, &cls.geom[4 * t + 3], 4);
+        const std::uint32_t c = word & 7u;
+        if (c < 1 || c > 4) continue;  // discarded, or the near-plane path (rare)
+        std::array<glm::dvec2, 4> p;
+        double s_mean = 0.0;
+        for (int k = 0; k < 4; ++k) {
+            const std::uint32_t v = mesh.tets[t][k];
+            const glm::dvec4 q = pv * glm::dvec4(mesh.positions[v] - origin, 1.0);
+            p[k] = glm::dvec2((q.x / q.w + 1.0) * 0.5 * width, (q.y / q.w + 1.0) * 0.5 * height);
+            s_mean += 0.25 * (v < s.size() ? s[v] : 0.0);
+        }
+        const double area = projected_area_px(p);
+        const double a = -std::expm1(-tf.tau_at(s_mean) * double(cls.geom[4 * t + 2]) / 3.0);
+        area_sum += area;
+        alpha_area += area * a;
+    }
+    std::size_t covered = 0;
+    for (std::size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0.0f ? 1 : 0;
+    if (covered == 0 || area_sum <= 0.0) return d;
+    d.depth_complexity = area_sum / double(covered);
+    d.layer_alpha = alpha_area / area_sum;
+    const double layers = d.layer_alpha > 0.0 ? std::min(d.depth_complexity, 1.0 / d.layer_alpha) : d.depth_complexity;
+    d.predicted = std::min(1.0, kHalfUnitRoundoff * std::max(layers, 1.0));
+    d.warn = d.predicted > kHalfFloatWarnAt;
+    if (d.warn) {
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "RGBA16F accumulation will drift by up to %.2g (depth complexity %.3g, per-layer alpha %.2g: "
+                      "2^-11 * min(N, 1/alpha) > 1/255); use render.framebuffer = \"rgba32f\"",
+                      d.predicted, d.depth_complexity, d.layer_alpha);
+        d.message = b;
+    }
+    return d;
+}
+
+}  // namespace ptvk
