@@ -3,12 +3,14 @@
 #include "app/Cli.hpp"
 #include "core/TextReader.hpp"
 #include "image/ImageIo.hpp"
+#include "render/HalfFloatDrift.hpp"
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
 #include "scene/Camera.hpp"
 #include "scene/SceneContext.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <fstream>
 
 namespace ptvk::app {
@@ -39,11 +41,13 @@ Result<int> run_render(const CommonArgs& a) {
     const auto frames = static_cast<std::uint32_t>(*frames_arg);
     nlohmann::json frames_json = nlohmann::json::array();
     FrameStats last;
+    CameraState last_cam;
     double baseline_sum = 0, draw_sum = 0;
     for (std::uint32_t f = 0; f < frames; ++f) {
         const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), mesh.bounds(),
                                             context.depth_bounds(mesh.bounds()), renderer->origin(), aspect, f);
         renderer->set_moving(frames > 1 && f + 1 < frames);
+        last_cam = cam;
         PTVK_TRY(last, renderer->render(cam));
         auto fj = frame_json(last, mesh.tet_count());
         const glm::dvec3 eye = cam.eye + renderer->origin(), at = cam.target + renderer->origin();
@@ -62,6 +66,15 @@ Result<int> run_render(const CommonArgs& a) {
         frames_json.push_back(fj);
     }
     PTVK_TRY(std::vector<float> pixels, renderer->read_image());
+    // RGBA16F is never silently wrong: predict its drift from this frame's
+    // depth complexity and per-layer alpha (render/HalfFloatDrift.hpp).
+    std::optional<HalfFloatDrift> drift;
+    if (scene.render.framebuffer == FramebufferFormat::Rgba16f) {
+        PTVK_TRY(auto cls, renderer->read_classification());
+        drift = predict_half_float_drift(mesh, scene.tf.resolved_for(mesh.scalar_range()), last_cam, renderer->origin(),
+                                         scene.image.width, scene.image.height, cls, pixels);
+        if (drift->warn) std::fprintf(stderr, "ptvk render: warning: %s\n", drift->message.c_str());
+    }
     RgbaImage img{scene.image.width, scene.image.height, std::move(pixels)};
     PTVK_CHECK_OK(write_image(out, img, scene.image.background));
 
@@ -73,6 +86,13 @@ Result<int> run_render(const CommonArgs& a) {
     j["size"] = {scene.image.width, scene.image.height};
     j["colouring"] = colouring_name(scene.render.colouring);
     j["framebuffer"] = scene.render.framebuffer == FramebufferFormat::Rgba32f ? "rgba32f" : "rgba16f";
+    if (drift) {
+        j["half_float_drift"] = {{"depth_complexity", drift->depth_complexity},
+                                 {"layer_alpha", drift->layer_alpha},
+                                 {"predicted", drift->predicted},
+                                 {"warn_above", kHalfFloatWarnAt}};
+        if (drift->warn) j["warnings"].push_back(drift->message);
+    }
     j["frames"] = frames_json;
     j["last_frame"] = frame_json(last, mesh.tet_count());
     j["memory"] = memory_json(*device, mesh.tet_count());

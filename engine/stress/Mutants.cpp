@@ -44,7 +44,8 @@ StressMutant no_zero_tolerance_rounding() {
     return renderer("zero test without rounding term", [](PtMutant& m) { m.zero_tolerance_s2 = true; });
 }
 StressMutant unrecentred_offset(double offset) {
-    StressMutant m = renderer("offset " + sci(offset) + ", not recentred", [](PtMutant& r) { r.no_recentre = true; });
+    StressMutant m = renderer(offset == 0.0 ? std::string("not recentred") : "offset " + sci(offset) + ", not recentred",
+                              [](PtMutant& r) { r.no_recentre = true; });
     // Along the diagonal, the camera moved with the mesh: the exact image
     // is the same, the float one is not.
     const glm::dvec3 shift(offset);

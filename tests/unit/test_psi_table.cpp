@@ -320,4 +320,38 @@ TEST(PsiTableTest, SampleHitsTexelCentresWithTheRightOrientation) {
     EXPECT_TRUE(std::isnan(t.sample(-1.0, 0.0)));
 }
 
+// The shader's lookup (PsiTable::lookup, fan_common.glsl psi_lookup): the
+// table up to a + b = 40, the exact rescaling past it. Its error, asserted
+// here over the whole range and used by the stress suite's error model
+// (engine/stress/ErrorModel.hpp): absolute below min(2e-6 (1 + q), 4e-5)
+// with q = (a + b) / 2, relative below 2e-4.
+TEST(PsiTableTest, LookupIsAccurateOverTheWholeRangeIncludingTheTail) {
+    const PsiTable& t = table512();
+    const double sums[] = {1e-3, 0.1, 1.0, 4.0, 10.0, 20.0, 39.9, 40.1, 80.0, 511.0, 2000.0, 1e4, 1e5, 1e7};
+    for (double sum : sums)
+        for (int j = 0; j <= 50; ++j) {
+            const double a = sum * j / 50.0, b = sum - a;
+            const double want = ptvk::psi(a, b), got = t.lookup(a, b);
+            const double q = 0.5 * sum;
+            EXPECT_LE(std::fabs(got - want), std::min(2e-6 * (1.0 + q), 4e-5)) << a << " " << b;
+            EXPECT_LE(std::fabs(got - want), 2e-4 * want) << a << " " << b;
+        }
+}
+
+// Gap 2 of issue 15: with a transparent front and b >> 511 the table alone
+// clamps to Psi(0, 511) = 0.055 while Psi(0, 5000) = sqrt(pi / 10000) =
+// 0.0177; the tail gets it right.
+TEST(PsiTableTest, TailReplacesTheClampPastTheTableEdge) {
+    const PsiTable& t = table512();
+    const double want = std::sqrt(M_PI / (2.0 * 5000.0));
+    EXPECT_NEAR(ptvk::psi(0.0, 5000.0), want, 1e-12);
+    EXPECT_NEAR(t.lookup(0.0, 5000.0), want, 2e-4 * want);
+    EXPECT_GT(std::fabs(t.sample(0.0, 5000.0) - want), 0.03);  // the clamp the tail replaces
+    // The rescaling factor puts the depths on a + b = 40.
+    const double k = PsiTable::tail_scale(3.0, 900.0);
+    EXPECT_NEAR(2.0 * k * 3.0 + k * k * (900.0 - 3.0), PsiTable::kTailDepth, 1e-9);
+    EXPECT_TRUE(std::isnan(t.lookup(-1.0, 50.0)));
+    EXPECT_EQ(t.lookup(0.0, std::numeric_limits<double>::infinity()), 0.0);
+}
+
 }  // namespace
