@@ -23,7 +23,8 @@ layout(constant_id = 0) const bool NEAR_PATH = false;
 // Deliberate defects for the stress suite's mutants only (PtMutant in
 // engine/render/PtRenderer.hpp); 0 in every normal render. Bits: 1 = the psi
 // table without its tail (clamped at its edge), 2 = 1 - exp(-x), 1 - psi
-// and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped.
+// and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped,
+// 8 = segments not cut at the far plane.
 layout(constant_id = 1) const uint MUTANT = 0u;
 layout(location = 0) out vec4 out_color;
 
@@ -199,6 +200,15 @@ void main() {
         l = distance(xb, xf);
         z_front = view_depth(xf);
         dz = view_depth(xb) - z_front;
+    }
+    // The far plane cuts the segment as the reference's rays stop there
+    // (the rasteriser already drops front surfaces beyond it); front, back
+    // and plane are on one ray, so length and scalar are linear in depth.
+    if ((MUTANT & 8u) == 0u && z_front + dz > frame.clip_planes.y) {
+        if (z_front >= frame.clip_planes.y) discard;
+        const float u = (frame.clip_planes.y - z_front) / dz;
+        l *= u;
+        sb = mix(sf, sb, u);
     }
 #if PT_CONTEXT_DEPTH
     // An opaque surface on this pixel's ray cuts the segment where it lies

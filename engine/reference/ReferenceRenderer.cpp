@@ -299,8 +299,14 @@ Result<void> render_tiles(const TetMesh& mesh, const TransferFunction& tf, const
                             glm::dvec2 bary(0.0);
                             const bool hit = !opaque.p.empty() &&
                                              nearest_opaque_hit(opaque, ray.origin, ray.dir, 0.0, t_hit, which, bary);
-                            glm::dvec4 c = tracer.trace(ray.origin, ray.dir, 0.0, scratch, t_hit);
-                            if (hit) {
+                            // The far plane (view depth far_plane): depth(t) = d0 + t dd.
+                            const double d0 = -(cam.view * glm::dvec4(ray.origin, 1.0)).z;
+                            const double dd = -(cam.view * glm::dvec4(ray.dir, 0.0)).z;
+                            const double t_far = dd > 0.0 && cam.far_plane > 0.0
+                                                     ? (cam.far_plane - d0) / dd
+                                                     : std::numeric_limits<double>::infinity();
+                            glm::dvec4 c = tracer.trace(ray.origin, ray.dir, 0.0, scratch, std::min(t_hit, t_far));
+                            if (hit && t_hit <= t_far) {
                                 // The surface behind the volume in front of it.
                                 const auto& vn = opaque.n[which];
                                 const glm::dvec3 nrm =

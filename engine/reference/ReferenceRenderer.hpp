@@ -22,9 +22,9 @@
 // Where rays start: a perspective ray starts at the EYE (t >= 0), not at the
 // near plane, so a camera inside the mesh integrates from the eye itself; an
 // orthographic ray starts on the near plane (depth 0), since orthographic
-// near planes may lie behind the eye. There is no far limit: the whole mesh
-// in front of the start is integrated (the automatic far plane encloses the
-// bounds anyway).
+// near planes may lie behind the eye. Rays stop at the camera's far plane,
+// as PT's draw does (issue 15): the automatic far plane encloses the
+// bounds, so only a user far plane that cuts the mesh changes anything.
 //
 // Compositing keeps the optical depth D in front of each piece and weights
 // the piece's premultiplied emission by exp(-D); the pixel's alpha is

@@ -186,7 +186,7 @@ Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
     d.vertex_spec.values = {near_path ? 1u : 0u};
     // Constant 1 of the fragment stage: the stress-suite mutant bits (fan_common.glsl).
     const std::uint32_t mutant_bits = (mutant.psi_no_tail ? 1u : 0u) | (mutant.plain_float_exp ? 2u : 0u) |
-                                      (mutant.near_path_off ? 4u : 0u);
+                                      (mutant.near_path_off ? 4u : 0u) | (mutant.far_cut_off ? 8u : 0u);
     d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format};

@@ -54,6 +54,7 @@ struct PtMutant {
     bool plain_float_exp = false;     // 1 - exp(-x), 1 - psi, psi - zeta in plain float
     bool raw_scalars = false;         // scalars uploaded as raw floats, normalised in the shader
     bool near_path_off = false;       // class-5 (near-plane) tets dropped, as VTK does
+    bool far_cut_off = false;         // segments not cut at the far plane
     bool one_bucket_sort = false;     // no visibility order: tets drawn in index order
     bool reversed_sort = false;       // the order reversed: composited front to back
     bool zero_tolerance_s2 = false;   // classification zero test without its rounding term

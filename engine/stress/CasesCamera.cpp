@@ -119,6 +119,28 @@ void add_camera_cases(std::vector<StressCase>& out) {
         k.mutant = near_path_off();
         out.push_back(std::move(k));
     }
+    {
+        // Issue 15 gap 8: a user far plane that cuts the mesh; PT cuts each
+        // segment there and the reference stops its rays there.
+        StressCase k;
+        k.group = "camera";
+        k.name = "far plane cutting the mesh";
+        k.make_mesh = blobs;
+        k.scene = base_scene(Colouring::Preintegrated, grey_ramp());
+        k.scene.camera.eye = glm::dvec3(0.4, 0.3, 2.8);
+        k.scene.camera.target = glm::dvec3(0.0);
+        k.scene.camera.near_plane = 0.5;
+        k.scene.camera.far_plane = 2.9;  // about the middle of the mesh
+        k.skip_silhouettes = true;
+        // The cut plane is one more boundary: as outside, perspective; the
+        // far plane's own pixels (where it meets a tet face) are interior
+        // and not masked, so the cut's float depth (eps * far) is covered
+        // by the thickness term.
+        perspective_blob_bound(k);
+        k.why = "constant colour, tau ramp; both clipped at the far plane: as outside, perspective";
+        k.mutant = far_cut_off();
+        out.push_back(std::move(k));
+    }
     // Issue 15 gap 9: a close wide-angle camera (fov 90) on one large tet
     // and on a slab, away from silhouettes, bound 1e-3.
     {

@@ -12,6 +12,7 @@ StressMutant psi_no_tail();      // psi clamped at optical depth 511
 StressMutant plain_float_exp();  // 1 - exp(-x), 1 - psi, psi - zeta in plain float
 StressMutant raw_scalars();      // scalars uploaded raw, normalised in the shader in float
 StressMutant near_path_off();    // class-5 tets dropped
+StressMutant far_cut_off();      // segments not cut at the far plane
 StressMutant one_bucket_sort();  // no visibility order
 StressMutant reversed_sort();    // composited front to back
 StressMutant no_zero_tolerance_rounding();  // the zero test's S^2 term alone
