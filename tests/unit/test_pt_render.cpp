@@ -4,6 +4,7 @@
 #include "VkTestSupport.hpp"
 
 #include "mesh/Generators.hpp"
+#include "pt/CaseTable.hpp"
 #include "pt/CpuClassifier.hpp"
 #include "pt/OpticalModel.hpp"
 #include "vk/Pipeline.hpp"
@@ -337,6 +338,43 @@ TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
     // that the old w <= 0 rule would have classified.
     EXPECT_GT(cpu_w_only, 100);
     EXPECT_LT(near_tets, n);
+}
+
+// Class 3 with d off the edge ab by less than the zero-test tolerance: the
+// thick vertex's parameter on ab is where the line cd meets ab (the affine
+// dependency), on the GPU as in the CPU classifier (issue 15, gap 5). The
+// GPU used to project d perpendicularly onto ab instead, 8e-5 away here.
+TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
+    TetMesh mesh;
+    mesh.positions = {{0.0, 0.0, 0.0}, {4.0, 0.0, 1.0}, {1.0, 3.0, 0.5}, {1.5, 0.002, 2.0}};
+    mesh.tets = {{0, 1, 2, 3}};
+    mesh.add_scalar("s", {0.0, 1.0, 0.5, 0.25});
+    Scene s = basic_scene(32, 32, Colouring::Average);
+    s.render.zero_tolerance = 1e-3;  // |cross| / S^2 = 5e-4 here: d counts as on ab
+    s.camera.projection = Projection::Orthographic;
+    s.camera.direction = glm::dvec3(0.0, 0.0, 1.0);
+    auto r = PtRenderer::create(*device, mesh, s);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+    ASSERT_TRUE((*r)->render(cam).ok());
+    auto cls = (*r)->read_classification();
+    ASSERT_TRUE(cls.ok()) << cls.error().message;
+    std::array<glm::dvec3, 4> v;
+    for (int k = 0; k < 4; ++k) v[k] = glm::dvec3(glm::vec3(mesh.positions[k] - (*r)->origin()));
+    const CpuTetClass want = classify_tet(v, {0.0, 1.0, 0.5, 0.25}, {cam.view, cam.proj, cam.eye, cam.ortho},
+                                          s.render.zero_tolerance);
+    std::uint32_t word;
+    std::memcpy(&word, &cls->geom[3], 4);
+    ASSERT_EQ(want.cls, 3u);
+    ASSERT_EQ(word & 0xffffu, want.word & 0xffffu);
+    EXPECT_NEAR(cls->geom[0], want.params.x, 2e-6);
+    EXPECT_NEAR(cls->geom[2], want.thickness, 1e-5);
+    // The perpendicular projection of d onto ab, the old GPU parameter, is
+    // measurably elsewhere: the check above tells the two apart.
+    const auto o = ptvk::case_order(want.word);
+    const glm::dvec2 pa(v[o[0]]), pb(v[o[1]]), pd(v[o[3]]);
+    const double u_perp = glm::dot(pd - pa, pb - pa) / glm::dot(pb - pa, pb - pa);
+    EXPECT_GT(std::abs(u_perp - want.params.x), 2e-5);
 }
 
 // Leave out what the scene does not need: with average colouring there is
