@@ -25,6 +25,11 @@ ptvk_cli(render_bad_device fail "matches no Vulkan device" render ${CMAKE_SOURCE
 ptvk_cli(info_bad_mesh_file fail "bad_index.off:[0-9]+:" info ${CMAKE_CURRENT_SOURCE_DIR}/data/off/bad_index.off)
 ptvk_cli(render_default_small ok "wrote .*default_small.png" render ${CMAKE_SOURCE_DIR}/scenes/default.json
          --set image.width=96 --set image.height=96 -o ${CMAKE_CURRENT_BINARY_DIR}/default_small.png --validate)
+# RGBA16F is never silently wrong: the default scene (depth complexity ~40)
+# is predicted to drift past 1/255 and says to use rgba32f.
+ptvk_cli(render_rgba16f_warns ok "warning: RGBA16F accumulation will drift.*use render.framebuffer = .rgba32f."
+         render ${CMAKE_SOURCE_DIR}/scenes/default.json --set render.framebuffer=rgba16f --set image.width=64
+         --set image.height=64 -o ${CMAKE_CURRENT_BINARY_DIR}/default_rgba16f.exr)
 ptvk_cli(render_spx ok "12936 tets, [0-9]+ visible" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/spx_small.json
          --data ${SHARED} -o ${CMAKE_CURRENT_BINARY_DIR}/spx_small.exr --validate)
 # A render whose report must hold the device, per-class counts and stage times.
