@@ -25,16 +25,26 @@ layout(location = 3) out vec4 out_thick_ray;
 layout(location = 4) out uint out_case;
 #endif
 
-// Zero-test tolerance relative to the squared projected size: a cross
-// product is "0" when |c| <= tol * S^2, S the longest projected edge. The
-// ratio is scale invariant, so a tet viewed exactly edge-on reads as class
-// 3 or 4 whatever its size or distance; float rounding of the projection is
-// about 1e-7 * S^2, well inside the default 1e-6.
+// Zero-test tolerance: a cross product is "0" when
+//   |c| <= ZERO_TOLERANCE * S^2 + 16 eps (|p|max + 1) S,
+// S the longest projected edge, |p|max the largest NDC coordinate of the
+// four. The first term is scale invariant (a tet seen edge-on reads as
+// class 3 or 4 whatever its size); the second is what float rounding
+// really is: each p = clip.xy / clip.w carries a few eps * (|p| + 1)
+// (the division, and the transform's terms of NDC size ~1), so a difference
+// of two carries twice that and a cross product of two such edges 4 eps
+// (|p| + 1) S. Off the screen centre that is far above 1e-6 S^2 for a small
+// tet (S = 5e-4 at a 4K pixel, |p| = 0.9: 3e-11 against 2.5e-13), and exact
+// degeneracies of axis-aligned grids became class 1/2 slivers (CpuClassifier
+// uses the same formula; the stress suite's "edge-on grid off-centre, 4K").
 layout(constant_id = 0) const float ZERO_TOLERANCE = 1e-6;
+// Stress-suite mutant (PtMutant::zero_tolerance_s2), 0 in every normal
+// render: bit 1 = the S^2 term alone.
+layout(constant_id = 1) const uint MUTANT = 0u;
 // Count tets per class with one atomic per subgroup and class instead of
 // one per tet (a hot spot: every fragment adds to the same 7 words), where
 // the device has subgroup ballots in the fragment stage.
-layout(constant_id = 1) const bool SUBGROUP_COUNTS = false;
+layout(constant_id = 2) const bool SUBGROUP_COUNTS = false;
 
 void count_class(uint slot) {
     if (SUBGROUP_COUNTS) {
@@ -100,6 +110,8 @@ void main() {
         clip[i] = frame.view_proj * vec4(P[i], 1.0);
         // A vertex at or behind the near plane cannot be projected: the tet
         // is marked for the near-plane path (class 5) instead of being dropped.
+        // (One definition with CpuClassifier: in front of the near plane,
+        // clip z < 0, or at or behind the eye, w <= 0.)
         behind = behind || clip[i].z < 0.0 || clip[i].w <= 0.0;
         p[i] = clip[i].xy / clip[i].w;
     }
@@ -112,17 +124,19 @@ void main() {
         key = depth;
         slot = 5u;
     } else {
-        float size2 = 0.0;
-        for (int i = 0; i < 4; ++i)
+        float size2 = 0.0, pmax = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            pmax = max(pmax, max(abs(p[i].x), abs(p[i].y)));
             for (int j = i + 1; j < 4; ++j) {
                 const vec2 e = p[j] - p[i];
                 size2 = max(size2, dot(e, e));
             }
-        const float tol = ZERO_TOLERANCE * size2;
-        const int t1 = ternary(cross2(p[1] - p[0], p[2] - p[0]), tol);
-        const int t2 = ternary(cross2(p[1] - p[0], p[3] - p[0]), tol);
-        const int t3 = ternary(cross2(p[2] - p[0], p[3] - p[0]), tol);
-        const int t4 = ternary(cross2(p[1] - p[2], p[1] - p[3]), tol);
+        }
+        const float tol = ZERO_TOLERANCE * size2 +
+                          ((MUTANT & 1u) != 0u ? 0.0 : 16.0 * PT_FLOAT_EPS * (pmax + 1.0) * sqrt(size2));
+        const vec4 cr = vec4(cross2(p[1] - p[0], p[2] - p[0]), cross2(p[1] - p[0], p[3] - p[0]),
+                             cross2(p[2] - p[0], p[3] - p[0]), cross2(p[1] - p[2], p[1] - p[3]));
+        const int t1 = ternary(cr.x, tol), t2 = ternary(cr.y, tol), t3 = ternary(cr.z, tol), t4 = ternary(cr.w, tol);
         const uint index = uint(27 * t1 + 9 * t2 + 3 * t3 + t4);
         const uint word = case_words[index / 4u][index % 4u];
         const uint cls = case_class(word);
@@ -147,14 +161,18 @@ void main() {
             //   class 2, segments ab and cd cross (each gets ITS OWN
             //     parameter; the flaw of VTK and DiffTetVR is to reuse one):
             //     u = [ca x cd] / [ab x cd], v = [ca x ab] / [ab x cd];
-            //   class 3, d on segment ab: u = (d - a).ab / ab.ab.
+            //   class 3, d on segment ab: where line cd meets ab, from the
+            //     affine dependency f = (c4, -c3, c2, -c1) of the four points
+            //     (the cross products above), perspective corrected below:
+            //     t = f_b w_a / (f_b w_a + f_a w_b), exactly CpuClassifier's
+            //     (one definition).
             const bool c1 = cls == 1u, c2 = cls == 2u, c3 = cls == 3u;
             const vec2 ab = pb - pa;
             const vec2 x1 = c1 ? pb - pd : pc - pa, y1 = c1 ? pc - pd : pd - pc;
             const vec2 x2 = c1 ? pc - pd : pc - pa, y2 = c1 ? pa - pd : ab;
-            const float n1 = c3 ? dot(pd - pa, ab) : cross2(x1, y1);
+            const float n1 = cross2(x1, y1);
             const float n2 = cross2(x2, y2);
-            const float den = c3 ? dot(ab, ab) : cross2(ab, c1 ? pc - pa : pd - pc);
+            const float den = cross2(ab, c1 ? pc - pa : pd - pc);
             const float q1 = n1 / den, q2 = n2 / den;
             // World-space (perspective-correct) weights: screen weights
             // divided by clip w, renormalised. Class 1 weighs a, b, c by
@@ -164,6 +182,12 @@ void main() {
             const vec3 sw = c1 ? vec3(q1, q2, 1.0 - q1 - q2) : vec3(1.0 - u, u, 0.0);
             vec3 wabc = sw * iw.xyz;
             wabc /= (wabc.x + wabc.y + wabc.z);
+            if (c3) {
+                const vec4 f = vec4(cr.w, -cr.z, cr.y, -cr.x);
+                const float num = f[perm.y] * clip[perm.x].w, den3 = num + f[perm.x] * clip[perm.y].w;
+                const float t = den3 != 0.0 ? clamp(num / den3, 0.0, 1.0) : 0.5;
+                wabc = vec3(1.0 - t, t, 0.0);
+            }
             const vec2 wcd = vec2((1.0 - v) * iw.z, v * iw.w);
             const float tcd = wcd.y / (wcd.x + wcd.y);
             // The thick segment's two ends as weights on (A, B, C, D):
