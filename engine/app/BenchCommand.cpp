@@ -78,7 +78,7 @@ CameraState view_camera(const Scene& s, const SceneContext& context, const TetMe
 Result<int> run_bench(const CommonArgs& a) {
     PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
     if (!scene.bench) return Error{a.positional[0] + ": $.bench is missing; it names the sweep ptvk bench runs"};
-    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    PTVK_TRY(TetMesh mesh, load_render_mesh(scene));
     PTVK_TRY(const SceneContext context, load_scene_context(scene));
     // An animated glTF camera replaces the orbit: one view per keyframe.
     BenchDesc b = *scene.bench;

@@ -816,7 +816,7 @@ Result<ExploreOptions> explore_options(const CommonArgs& a) {
 Result<int> run_explore(const CommonArgs& a) {
     PTVK_TRY(ExploreOptions opts, explore_options(a));
     PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
-    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    PTVK_TRY(TetMesh mesh, load_render_mesh(scene));
     // A glTF context: its geometry is drawn, and its camera (at rest) is
     // where the explorer starts.
     PTVK_TRY(const SceneContext context, load_scene_context(scene));

@@ -55,6 +55,14 @@ int cmd_info(int argc, char** argv) {
     std::printf("\n");
     std::printf("scalar range: [%g, %g] (%s)\n", range[0], range[1],
                 m.scalars.empty() ? "none" : m.scalars[m.active_scalar].name.c_str());
+    // Arrays that are not rendered may hold NaN or Inf; say which.
+    for (const auto& f : m.scalars)
+        if (const std::size_t bad = non_finite_count(f); bad > 0)
+            std::printf("non-finite:  %s: %zu of %zu values (not selectable for rendering)\n", f.name.c_str(), bad,
+                        f.values.size());
+    if (m.dropped_non_finite_tets > 0)
+        std::printf("dropped:     %llu tets touching a non-finite selected scalar (mesh.non_finite \"drop\")\n",
+                    static_cast<unsigned long long>(m.dropped_non_finite_tets));
     std::printf("degenerate:  %zu (repeated vertex %zu, zero volume %zu)\n", d.total(), d.repeated_vertex, d.zero_volume);
     std::printf("orientation: %zu positive, %zu negative\n", d.positive, d.negative);
     const auto bytes = device_mesh_bytes(m);

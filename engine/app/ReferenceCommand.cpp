@@ -52,7 +52,7 @@ int cmd_reference(int argc, char** argv) {
     }
     auto run = [&]() -> Result<int> {
         PTVK_TRY(Scene scene, load_scene(args->positional[0], scene_options(*args)));
-        PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+        PTVK_TRY(TetMesh mesh, load_render_mesh(scene));
         const auto ss = parse_int(extra_value(*args, "--supersample", "1"));
         const auto frame = parse_int(extra_value(*args, "--frame", "0"));
         if (!ss || *ss < 1 || *ss > 16) return Error{"--supersample needs an integer from 1 to 16"};

@@ -24,7 +24,7 @@ Result<int> run_render(const CommonArgs& a) {
     std::filesystem::path report = scene.output.report.empty() || !a.output.empty()
                                        ? std::filesystem::path(out).replace_extension(".report.json")
                                        : scene.output.report;
-    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    PTVK_TRY(TetMesh mesh, load_render_mesh(scene));
     // A glTF context: opaque geometry, a camera, its animation (none are
     // loaded or built for a scene without one).
     PTVK_TRY(const SceneContext context, load_scene_context(scene));
@@ -69,7 +69,10 @@ Result<int> run_render(const CommonArgs& a) {
     j["scene"] = scene.path.string();
     j["image"] = out.string();
     j["device"] = device_json(*device);
-    j["mesh"] = {{"source", scene.mesh.describe()}, {"vertices", mesh.vertex_count()}, {"tets", mesh.tet_count()}};
+    j["mesh"] = {{"source", scene.mesh.describe()},
+                 {"vertices", mesh.vertex_count()},
+                 {"tets", mesh.tet_count()},
+                 {"dropped_non_finite_tets", mesh.dropped_non_finite_tets}};
     j["size"] = {scene.image.width, scene.image.height};
     j["colouring"] = colouring_name(scene.render.colouring);
     j["framebuffer"] = scene.render.framebuffer == FramebufferFormat::Rgba32f ? "rgba32f" : "rgba16f";

@@ -33,10 +33,12 @@
 // elements that are not volume cells is ignored.
 #include "core/TextReader.hpp"
 #include "mesh/LoaderSupport.hpp"
+#include "mesh/HigherOrder.hpp"
 #include "mesh/MeshLoader.hpp"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <limits>
 
 namespace ptvk {
@@ -100,44 +102,61 @@ ElementInfo element_info(std::int64_t type) {
         case 6: return {6, 3};
         case 7: return {5, 3};
         case 11: return {10, 3};
+        case 12: return {27, 3};
+        case 13: return {18, 3};
+        case 14: return {14, 3};
+        case 17: return {20, 3};
+        case 18: return {15, 3};
+        case 19: return {13, 3};
+        case 29: return {20, 3};
+        case 30: return {35, 3};
+        case 31: return {56, 3};
+        case 90: return {40, 3};
+        case 91: return {75, 3};
+        case 92: return {64, 3};
+        case 93: return {125, 3};
+        case 118: return {30, 3};
+        case 119: return {55, 3};
         default: return {};
     }
 }
 
-// Reference coordinates of the tet10 nodes (VTK order) used to orient the
-// eight sub-tets like their parent.
-constexpr double kTet10Ref[10][3] = {{0, 0, 0},     {1, 0, 0},     {0, 1, 0},   {0, 0, 1},     {0.5, 0, 0},
-                                     {0.5, 0.5, 0}, {0, 0.5, 0},   {0, 0, 0.5}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+// gmsh's second-order volumes as the complete quadratic node sets of
+// HigherOrder.hpp (VTK order): slot k takes gmsh node kTo...[k]. gmsh
+// lists the edges of a hexahedron as 01 03 04 12 15 23 26 37 45 47 56 67
+// and its face centres as (0,3,2,1) (0,1,5,4) (0,3,7,4) (1,2,6,5)
+// (2,3,7,6) (4,5,6,7); a prism's edges as 01 02 03 12 14 25 34 35 45 and
+// quad faces (0,1,4,3) (0,3,5,2) (1,2,5,4); a pyramid's edges as 01 03 04
+// 12 14 23 24 34, then the base centre; a tet's as 01 12 20 30 32 31.
+constexpr int kToVtkTet[10] = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
+constexpr int kToVtkHex[27] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  11, 13, 9,  16, 18,
+                               19, 17, 10, 12, 14, 15, 22, 23, 21, 24, 20, 25, 26};
+constexpr int kToVtkWedge[18] = {0, 1, 2, 3, 4, 5, 6, 9, 7, 12, 14, 13, 8, 10, 11, 15, 17, 16};
+constexpr int kToVtkPyramid[14] = {0, 1, 2, 3, 4, 5, 8, 10, 6, 7, 9, 11, 12, 13};
 
-// Splits a quadratic tet (VTK node order: corners, then the midpoints of
-// edges 01, 12, 20, 03, 13, 23) into 8 linear tets: one per corner plus the
-// inner octahedron cut along its shortest diagonal. The octahedron lies
-// inside the cell, so this choice cannot break conformity; each face is
-// split into the same 4 triangles whatever the choice.
-void subdivide_tet10(const std::uint32_t (&v)[10], const std::vector<glm::dvec3>& pos, std::vector<Tet>& out) {
-    auto emit = [&](std::array<int, 4> t) {
-        auto p = [&](int i) { return glm::dvec3(kTet10Ref[i][0], kTet10Ref[i][1], kTet10Ref[i][2]); };
-        if (signed_volume(p(t[0]), p(t[1]), p(t[2]), p(t[3])) < 0) std::swap(t[2], t[3]);
-        out.push_back({v[t[0]], v[t[1]], v[t[2]], v[t[3]]});
-    };
-    emit({0, 4, 6, 7});
-    emit({1, 4, 5, 8});
-    emit({2, 5, 6, 9});
-    emit({3, 7, 8, 9});
-    // Opposite midpoint pairs (the octahedron's diagonals) and the ring of
-    // the other four around each.
-    static constexpr int diag[3][2] = {{4, 9}, {5, 7}, {6, 8}};
-    static constexpr int ring[3][4] = {{5, 6, 7, 8}, {4, 6, 9, 8}, {4, 5, 9, 7}};
-    int best = 0;
-    double best_len = std::numeric_limits<double>::infinity();
-    for (int d = 0; d < 3; ++d) {
-        const double len = glm::length(pos[v[diag[d][0]]] - pos[v[diag[d][1]]]);
-        if (len < best_len) {
-            best_len = len;
-            best = d;
-        }
+struct HigherOrderType {
+    QuadraticShape shape;
+    const int* to_vtk;  // nullptr: order 3 or more, corners only
+};
+
+HigherOrderType higher_order_type(std::int64_t type) {
+    switch (type) {
+        case 11: return {QuadraticShape::Tetra, kToVtkTet};
+        case 12:
+        case 17: return {QuadraticShape::Hex, kToVtkHex};
+        case 13:
+        case 18: return {QuadraticShape::Wedge, kToVtkWedge};
+        case 14:
+        case 19: return {QuadraticShape::Pyramid, kToVtkPyramid};
+        case 29:
+        case 30:
+        case 31: return {QuadraticShape::Tetra, nullptr};
+        case 90:
+        case 91: return {QuadraticShape::Wedge, nullptr};
+        case 92:
+        case 93: return {QuadraticShape::Hex, nullptr};
+        default: return {QuadraticShape::Pyramid, nullptr};  // 118, 119
     }
-    for (int i = 0; i < 4; ++i) emit({diag[best][0], diag[best][1], ring[best][i], ring[best][(i + 1) % 4]});
 }
 
 struct NodeField {
@@ -160,6 +179,7 @@ struct GmshState {
     std::vector<std::uint32_t> first_tet;  // per volume element, plus a sentinel
     std::vector<NodeField> node_fields;
     std::vector<TetField> tet_fields;
+    DerivedPoints derived;  // face and body nodes that subdivision adds
     // Every distinct field costs a value per vertex (or tet) however few
     // values its section lists, so many tiny sections with new names could
     // make a small file allocate without bound. A fully listed field takes
@@ -277,7 +297,10 @@ Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& 
         if (info.dim < 0) {
             if (dim >= 3)
                 return r.error("element block " + std::to_string(b) + " has unsupported 3D element type " +
-                               std::to_string(type) + " (supported: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, 11 tet10)");
+                               std::to_string(type) +
+                               " (supported: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, 11 tet10, 12 hex27, 13 prism18, "
+                               "14 pyramid14, 17 hex20, 18 prism15, 19 pyramid13, and for corners only 29-31 "
+                               "tet20/35/56, 90-91 prism40/75, 92-93 hex64/125, 118-119 pyramid30/55)");
             // A lower-dimensional type we do not know the size of: gmsh
             // writes one element per line, so skip n lines.
             (void)r.next_line();  // rest of the block header line
@@ -297,9 +320,14 @@ Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& 
             continue;
         }
         tets.reserve(tets.size() + static_cast<std::size_t>(n));
+        const HigherOrderType ho = higher_order_type(type);
+        if (type > 7 && !ho.to_vtk && opts.higher_order == HigherOrder::Subdivide)
+            return r.error("element block " + std::to_string(b) + " has element type " + std::to_string(type) +
+                           " of order 3 or more; mesh.higher_order \"subdivide\" handles second-order elements, "
+                           "use \"corners\" for this file");
         for (std::uint64_t i = 0; i < n; ++i) {
             PTVK_TRY(const std::uint64_t tag, read_uint(r, {"element block", b, "element tag", static_cast<std::int64_t>(i)}));
-            std::uint32_t v[10];
+            std::uint32_t v[125];
             for (int k = 0; k < info.nodes; ++k) {
                 PTVK_TRY(const std::uint64_t nt, read_uint(r, {"element", tag, "node", k}));
                 v[k] = s.node_ids.find(nt);
@@ -315,13 +343,20 @@ Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& 
                 case 5: split_hex(std::span<const std::uint32_t, 8>(v, 8), tets); break;
                 case 6: split_wedge(std::span<const std::uint32_t, 6>(v, 6), tets); break;
                 case 7: split_pyramid(std::span<const std::uint32_t, 5>(v, 5), tets); break;
-                default:  // 11, tet10
-                    std::swap(v[8], v[9]);  // gmsh -> VTK midpoint order
-                    if (opts.subdivide_quadratic)
-                        subdivide_tet10(v, s.mesh.positions, tets);
-                    else
-                        tets.push_back({v[0], v[1], v[2], v[3]});
+                default: {  // higher order: corners first, as in the linear cell
+                    QuadraticCell q;
+                    q.shape = ho.shape;
+                    q.node.fill(kMissingNode);
+                    if (ho.to_vtk) {
+                        for (int k = 0; k < info.nodes; ++k) q.node[static_cast<std::size_t>(k)] = v[ho.to_vtk[k]];
+                        // hex20, prism15, pyramid13 fill a prefix of the slots
+                        // (the rest is derived); their tables never read past it.
+                    } else {
+                        std::copy_n(v, corner_count(ho.shape), q.node.begin());
+                    }
+                    split_quadratic(q, ho.to_vtk ? opts.higher_order : HigherOrder::Corners, s.derived, tets);
                     break;
+                }
             }
             if (tets.size() >= kNoIndex) return r.error("too many tetrahedra for 32-bit indexing");
         }
@@ -407,7 +442,7 @@ Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
     }
     for (std::uint64_t i = 0; i < count; ++i) {
         PTVK_TRY(const std::uint64_t tag, read_uint(r, {per_node ? "node data row" : "element data row", i, "tag"}));
-        PTVK_TRY(const double value, read_real(r, {per_node ? "node" : "element", tag, "data value"}));
+        PTVK_TRY(const double value, read_real(r, {per_node ? "node" : "element", tag, "data value"}, false));
         if (per_node) {
             const std::uint32_t index = s.node_ids.find(tag);
             if (index == kNoIndex) return r.error("node data for unknown node tag " + std::to_string(tag));
@@ -471,7 +506,11 @@ Result<TetMesh> parse_gmsh(const std::string& name, std::string_view data, const
     if (!s.have_elements) return Error::in_file(name, "no $Elements section");
 
     TetMesh& mesh = s.mesh;
-    for (auto& f : s.node_fields) mesh.add_scalar(unique_name(mesh, f.name), std::move(f.values));
+    s.derived.finish(mesh);
+    for (auto& f : s.node_fields) {
+        s.derived.extend(f.values);
+        mesh.add_scalar(unique_name(mesh, f.name), std::move(f.values));
+    }
     for (auto& f : s.tet_fields) {
         std::vector<double> point = cell_to_point(mesh, f.values);
         bool all = true;
@@ -486,7 +525,7 @@ Result<TetMesh> parse_gmsh(const std::string& name, std::string_view data, const
         }
         mesh.add_scalar(unique_name(mesh, f.name), std::move(point));
     }
-    PTVK_CHECK_OK(select_scalar_and_validate(mesh, name, opts.scalar));
+    PTVK_CHECK_OK(finish_loaded_mesh(mesh, name, opts));
     return std::move(s.mesh);
 }
 

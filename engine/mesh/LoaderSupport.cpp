@@ -83,12 +83,19 @@ std::string unique_name(const TetMesh& mesh, std::string base) {
     }
 }
 
-Result<void> select_scalar_and_validate(TetMesh& mesh, const std::string& name, const std::string& scalar) {
-    if (!scalar.empty()) {
-        auto sel = mesh.select_scalar(scalar);
+Result<void> finish_loaded_mesh(TetMesh& mesh, const std::string& name, const MeshLoadOptions& opts) {
+    if (!opts.scalar.empty()) {
+        auto sel = mesh.select_scalar(opts.scalar);
         if (!sel) return Error::in_file(name, sel.error().message);
     }
+    if (opts.non_finite == MeshLoadOptions::NonFinite::Drop) PTVK_CHECK_OK(drop_non_finite_tets(mesh, name));
     return mesh.validate(name);
+}
+
+Result<void> select_scalar_and_validate(TetMesh& mesh, const std::string& name, const std::string& scalar) {
+    MeshLoadOptions opts;
+    opts.scalar = scalar;
+    return finish_loaded_mesh(mesh, name, opts);
 }
 
 }  // namespace ptvk

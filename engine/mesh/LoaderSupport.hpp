@@ -4,6 +4,7 @@
 
 #include "core/Result.hpp"
 #include "core/TextReader.hpp"
+#include "mesh/MeshLoader.hpp"
 #include "mesh/TetMesh.hpp"
 
 #include <cstdint>
@@ -70,7 +71,10 @@ std::string_view trim(std::string_view s);
 std::string unique_name(const TetMesh& mesh, std::string base);
 
 // The loaders' last step: select the point scalar the options name (if
-// any), then validate; errors name the file.
+// any), apply the non-finite policy to it (MeshLoadOptions::non_finite),
+// then validate; errors name the file.
+Result<void> finish_loaded_mesh(TetMesh& mesh, const std::string& name, const MeshLoadOptions& opts);
+// The same with only a scalar name (the default non-finite policy).
 Result<void> select_scalar_and_validate(TetMesh& mesh, const std::string& name, const std::string& scalar);
 
 }  // namespace ptvk

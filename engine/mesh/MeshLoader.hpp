@@ -6,6 +6,7 @@
 
 #include "core/Result.hpp"
 #include "mesh/CellSplit.hpp"
+#include "mesh/HigherOrder.hpp"
 #include "mesh/TetMesh.hpp"
 
 #include <array>
@@ -33,8 +34,14 @@ struct MeshLoadOptions {
     std::string raw_type = "uint8";
     std::array<double, 3> spacing{1.0, 1.0, 1.0};
     std::uint64_t raw_header_bytes = 0;
-    // Quadratic tets: false keeps the corners, true subdivides into 8.
-    bool subdivide_quadratic = false;
+    // Quadratic and Lagrange cells: keep the linear corner cell, or
+    // subdivide at the mid-edge/face/body nodes (HigherOrder.hpp).
+    HigherOrder higher_order = HigherOrder::Corners;
+    // A NaN or Inf in the selected point scalar: an error naming the array
+    // and the first vertex, or drop every tet touching such a vertex
+    // (counted in TetMesh::dropped_non_finite_tets). Other arrays may hold
+    // non-finite values either way.
+    enum class NonFinite { Error, Drop } non_finite = NonFinite::Error;
 };
 
 // Picks the format from the extension (.off .inp .vtk .vtu .msh .xyz/.bin

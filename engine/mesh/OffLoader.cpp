@@ -110,7 +110,7 @@ Result<TetMesh> parse_off(const std::string& name, std::string_view data, const 
                        std::to_string(nt) + ")");
 
     if (has_scalar) mesh.add_scalar("scalar", std::move(scalar));
-    PTVK_CHECK_OK(select_scalar_and_validate(mesh, name, opts.scalar));
+    PTVK_CHECK_OK(finish_loaded_mesh(mesh, name, opts));
     return mesh;
 }
 

@@ -71,15 +71,47 @@ Result<void> TetMesh::validate(const std::string& source) const {
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             return Error::in_file(source, "vertex " + std::to_string(i) + " has a non-finite coordinate");
     }
-    for (const auto& f : scalars) {
+    for (const auto& f : scalars)
         if (f.values.size() != n)
             return Error::in_file(source, "scalar '" + f.name + "' has " + std::to_string(f.values.size()) +
                                               " values for " + std::to_string(n) + " vertices");
+    if (!scalars.empty() && active_scalar >= scalars.size()) return Error::in_file(source, "active scalar out of range");
+    if (!scalars.empty()) {
+        const auto& f = scalars[active_scalar];
         for (std::size_t i = 0; i < n; ++i)
             if (!std::isfinite(f.values[i]))
-                return Error::in_file(source, "scalar '" + f.name + "' is not finite at vertex " + std::to_string(i));
+                return Error::in_file(source, "the selected scalar '" + f.name + "' is not finite at vertex " +
+                                                  std::to_string(i) + " (" + std::to_string(non_finite_count(f)) +
+                                                  " non-finite values; mesh.non_finite \"drop\" leaves out the tets "
+                                                  "that touch them)");
     }
-    if (!scalars.empty() && active_scalar >= scalars.size()) return Error::in_file(source, "active scalar out of range");
+    return success();
+}
+
+std::size_t non_finite_count(const ScalarField& f) {
+    return static_cast<std::size_t>(
+        std::count_if(f.values.begin(), f.values.end(), [](double v) { return !std::isfinite(v); }));
+}
+
+Result<void> drop_non_finite_tets(TetMesh& mesh, const std::string& source) {
+    if (mesh.scalars.empty() || mesh.active_scalar >= mesh.scalars.size()) return success();
+    auto& f = mesh.scalars[mesh.active_scalar];
+    if (non_finite_count(f) == 0) return success();
+    const std::size_t before = mesh.tets.size();
+    std::erase_if(mesh.tets, [&](const Tet& t) {
+        for (auto v : t)
+            if (v < f.values.size() && !std::isfinite(f.values[v])) return true;
+        return false;
+    });
+    mesh.dropped_non_finite_tets += before - mesh.tets.size();
+    if (mesh.tets.empty())
+        return Error::in_file(source, "every tet touches a vertex where the selected scalar '" + f.name +
+                                          "' is not finite, so none is left to render");
+    double lo = std::numeric_limits<double>::infinity();
+    for (double v : f.values)
+        if (std::isfinite(v)) lo = std::min(lo, v);
+    for (double& v : f.values)
+        if (!std::isfinite(v)) v = lo;
     return success();
 }
 

@@ -36,6 +36,9 @@ struct TetMesh {
     std::vector<Tet> tets;
     std::vector<ScalarField> scalars;  // point scalars
     std::size_t active_scalar = 0;
+    // Tets the loader left out because they touch a vertex whose selected
+    // scalar is NaN or Inf (MeshLoadOptions::non_finite = Drop).
+    std::uint64_t dropped_non_finite_tets = 0;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t tet_count() const { return tets.size(); }
@@ -52,10 +55,20 @@ struct TetMesh {
     std::array<double, 2> scalar_range() const;
 
     // Structural checks: at least one tet, every index in range, every
-    // position and scalar finite, each field one value per vertex.
-    // `source` names the file in the error.
+    // position and the selected scalar finite (other fields may hold NaN or
+    // Inf: they are listed, never rendered), each field one value per
+    // vertex. `source` names the file in the error.
     Result<void> validate(const std::string& source) const;
 };
+
+// How many values of a field are NaN or Inf.
+std::size_t non_finite_count(const ScalarField& f);
+
+// Leaves out every tet that touches a vertex whose selected scalar is not
+// finite (counted in dropped_non_finite_tets) and sets those values, now
+// used by no tet, to the smallest finite value so that the scalar range is
+// the range of the rendered data. An error if no tet is left.
+Result<void> drop_non_finite_tets(TetMesh& mesh, const std::string& source);
 
 // Signed volume of a tet (positive for a right-handed vertex order).
 double signed_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);

@@ -1,7 +1,6 @@
 #include "mesh/VtkCells.hpp"
 
 #include "core/BinaryReader.hpp"
-#include "mesh/CellSplit.hpp"
 
 #include <algorithm>
 #include <array>
@@ -91,44 +90,6 @@ CellTypeInfo cell_type_info(std::int64_t t) {
     }
 }
 
-// Point count of each supported 3D cell (VTK ordering).
-std::size_t supported_point_count(std::int64_t t) {
-    switch (t) {
-        case kTetra: return 4;
-        case kVoxel: return 8;
-        case kHexahedron: return 8;
-        case kWedge: return 6;
-        case kPyramid: return 5;
-        case kQuadraticTetra: return 10;
-        default: return 0;
-    }
-}
-
-// Upper bound on tets per cell, to reserve once.
-std::size_t tets_per_cell_bound(std::int64_t t, bool subdivide) {
-    switch (t) {
-        case kTetra: return 1;
-        case kVoxel:
-        case kHexahedron: return 6;
-        case kWedge: return 3;
-        case kPyramid: return 2;
-        case kQuadraticTetra: return subdivide ? 8 : 1;
-        default: return 0;
-    }
-}
-
-// VTK_QUADRATIC_TETRA: corners 0-3, then edge midpoints 4=(0,1) 5=(1,2)
-// 6=(0,2) 7=(0,3) 8=(1,3) 9=(2,3) (vtkQuadraticTetra.h). Subdivision: one
-// tet at each corner, and the inner octahedron cut along its 6-8 diagonal
-// into four tets around it (ring 4-5-9-7). Every face of the quadratic tet
-// is cut into its four midpoint triangles, so neighbours always conform.
-constexpr int kQuadTetSplit[8][4] = {{0, 4, 6, 7}, {4, 1, 5, 8}, {6, 5, 2, 9}, {7, 8, 9, 3},
-                                     {6, 8, 4, 5}, {6, 8, 5, 9}, {6, 8, 9, 7}, {6, 8, 7, 4}};
-
-// VTK_VOXEL orders its corners x fastest (like a grid cell); the hexahedron
-// orders each face counter-clockwise, so corners 2,3 and 6,7 swap.
-constexpr int kVoxelToHex[8] = {0, 1, 3, 2, 4, 5, 7, 6};
-
 template <class T>
 T load(const char* p, bool swap) {
     T v;
@@ -166,80 +127,6 @@ std::size_t decode_ints_as(const char* bytes, std::size_t count, bool swap, std:
 
 int cell_dimension(std::int64_t type) { return cell_type_info(type).dim; }
 std::string_view cell_type_name(std::int64_t type) { return cell_type_info(type).name; }
-
-Result<void> check_cell_type(std::int64_t type, std::size_t c) {
-    const CellTypeInfo info = cell_type_info(type);
-    if (info.dim < 0) return Error{"cell " + std::to_string(c) + " has unknown VTK cell type " + std::to_string(type)};
-    if (info.dim == 3 && supported_point_count(type) == 0)
-        return Error{"cell " + std::to_string(c) + " has VTK cell type " + std::to_string(type) + " (" + info.name +
-                     "), which is not supported (supported 3D cells: tetra 10, voxel 11, hexahedron 12, wedge "
-                     "13, pyramid 14, quadratic tetra 24)"};
-    return success();
-}
-
-Result<void> cells_to_tets(const CellArrays& cells, std::uint64_t point_count, std::uint32_t point_base,
-                           bool subdivide_quadratic, std::vector<Tet>& out, TetConversion& conv) {
-    const std::size_t n = cells.cell_count();
-    if (cells.offsets.size() != n + 1)
-        return Error{"there are " + std::to_string(cells.offsets.size() == 0 ? 0 : cells.offsets.size() - 1) +
-                     " cells in the connectivity but " + std::to_string(n) + " cell types"};
-    if (cells.offsets[0] != 0) return Error{"the first cell offset is " + std::to_string(cells.offsets[0]) + ", not 0"};
-    std::size_t reserve = 0;
-    for (std::size_t i = 0; i < n; ++i) reserve += tets_per_cell_bound(cells.types[i], subdivide_quadratic);
-    // Every supported cell has at least as many ids as it makes tets, so the
-    // connectivity (real data) bounds the reservation, whatever the types say.
-    out.reserve(out.size() + std::min(reserve, cells.connectivity.size()));
-    conv.cell_first_tet.reserve(conv.cell_first_tet.size() + n);
-
-    std::array<std::uint32_t, 10> id{};
-    std::array<std::uint32_t, 8> hex{};
-    for (std::size_t c = 0; c < n; ++c) {
-        conv.cell_first_tet.push_back(out.size());
-        const std::uint64_t b = cells.offsets[c], e = cells.offsets[c + 1];
-        if (e < b || e > cells.connectivity.size())
-            return Error{"cell " + std::to_string(c) + ": offset " + std::to_string(e) +
-                         (e < b ? " is below the previous offset " + std::to_string(b)
-                                : " is past the end of the connectivity (" +
-                                      std::to_string(cells.connectivity.size()) + " ids)")};
-        const std::int64_t type = cells.types[c];
-        PTVK_CHECK_OK(check_cell_type(type, c));
-        const CellTypeInfo info = cell_type_info(type);
-        if (info.dim < 3) {
-            ++conv.skipped_cells;
-            continue;
-        }
-        const std::size_t need = supported_point_count(type);
-        if (e - b != need)
-            return Error{"cell " + std::to_string(c) + " (" + info.name + ", VTK type " + std::to_string(type) +
-                         ") has " + std::to_string(e - b) + " points, expected " + std::to_string(need)};
-        for (std::size_t k = 0; k < need; ++k) {
-            const std::int64_t v = cells.connectivity[b + k];
-            if (v < 0 || static_cast<std::uint64_t>(v) >= point_count)
-                return Error{"cell " + std::to_string(c) + " point " + std::to_string(k) + " is " + std::to_string(v) +
-                             ", but there are only " + std::to_string(point_count) + " points"};
-            id[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(v) + point_base);
-        }
-        switch (type) {
-            case kTetra: out.push_back({id[0], id[1], id[2], id[3]}); break;
-            case kVoxel:
-                for (int k = 0; k < 8; ++k) hex[k] = id[kVoxelToHex[k]];
-                split_hex(std::span<const std::uint32_t, 8>(hex.data(), 8), out);
-                break;
-            case kHexahedron: split_hex(std::span<const std::uint32_t, 8>(id.data(), 8), out); break;
-            case kWedge: split_wedge(std::span<const std::uint32_t, 6>(id.data(), 6), out); break;
-            case kPyramid: split_pyramid(std::span<const std::uint32_t, 5>(id.data(), 5), out); break;
-            case kQuadraticTetra:
-                if (subdivide_quadratic) {
-                    for (const auto& t : kQuadTetSplit) out.push_back({id[t[0]], id[t[1]], id[t[2]], id[t[3]]});
-                } else {
-                    out.push_back({id[0], id[1], id[2], id[3]});
-                }
-                break;
-            default: break;
-        }
-    }
-    return success();
-}
 
 std::vector<double> cell_values_to_tets(const std::vector<double>& per_cell,
                                         const std::vector<std::uint64_t>& cell_first_tet, std::size_t tet_count) {

@@ -9,10 +9,12 @@
 // binary data has been read, line numbers no longer mean anything (binary
 // bytes may contain newlines) and errors name the byte offset instead.
 #include "core/TextReader.hpp"
+#include "mesh/LoaderSupport.hpp"
 #include "mesh/MeshLoader.hpp"
 #include "mesh/VtkCells.hpp"
 
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -146,6 +148,30 @@ std::optional<LegacyType> parse_legacy_type(std::string_view s) {
 
 enum class Section { None, Point, Cell };
 
+enum class Dataset { Unstructured, StructuredPoints, StructuredGrid, Rectilinear };
+
+// vtkDataWriter writes array names with every byte that is not printable,
+// or is a space, '"' or '%', as "%xx" (two hex digits); undo it.
+std::string decode_array_name(std::string_view s) {
+    auto hex = [](char c) -> int {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return -1;
+    };
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '%' && i + 2 < s.size() && hex(s[i + 1]) >= 0 && hex(s[i + 2]) >= 0) {
+            out += static_cast<char>(hex(s[i + 1]) * 16 + hex(s[i + 2]));
+            i += 2;
+        } else {
+            out += s[i];
+        }
+    }
+    return out;
+}
+
 struct PendingField {
     std::string name;
     bool per_cell = false;
@@ -164,7 +190,9 @@ private:
     Result<LegacyType> read_type();
     Result<std::uint64_t> read_count(std::string_view what,
                                      std::uint64_t max = std::numeric_limits<std::uint32_t>::max());
-    Result<std::vector<double>> read_doubles(std::uint64_t count, const LegacyType& t, std::string_view what);
+    // `finite`: refuse NaN and Inf (coordinates); attribute data may hold them.
+    Result<std::vector<double>> read_doubles(std::uint64_t count, const LegacyType& t, std::string_view what,
+                                             bool finite = false);
     Result<std::vector<std::int64_t>> read_ints(std::uint64_t count, const LegacyType& t, std::string_view what);
     Result<void> skip_values(std::uint64_t count, const LegacyType& t, std::string_view what);
     Result<void> begin_binary(std::uint64_t count, std::size_t size, std::string_view what);
@@ -176,10 +204,18 @@ private:
     Result<void> read_field(Section section);
     Result<void> read_attribute(std::string_view keyword);
     Result<std::array<double, 3>> read_triple(std::string_view what);
+    Result<void> read_dimensions();
+    Result<void> read_coordinates(int axis);
+
+    Result<TetMesh> build_structured_grid();
+    Result<TetMesh> build_rectilinear_grid();
+    Result<TetMesh> grid_mesh(std::vector<glm::dvec3> positions);
+    Result<void> check_grid_counts(std::uint64_t npoints, std::uint64_t ncells);
 
     Result<TetMesh> build_unstructured();
     Result<TetMesh> build_structured_points();
-    Result<void> attach_fields(TetMesh& mesh, const std::vector<std::uint64_t>& cell_first_tet);
+    Result<void> attach_fields(TetMesh& mesh, const std::vector<std::uint64_t>& cell_first_tet,
+                               const DerivedPoints* derived = nullptr);
 
     std::uint64_t section_count() const { return section_ == Section::Point ? point_data_n_ : cell_data_n_; }
     void add_field(std::string name, std::vector<double> values, std::size_t ncomp);
@@ -187,7 +223,7 @@ private:
     Scanner s_;
     const MeshLoadOptions& opts_;
     bool binary_ = false;
-    bool structured_points_ = false;
+    Dataset dataset_ = Dataset::Unstructured;
 
     // UNSTRUCTURED_GRID
     std::optional<std::vector<glm::dvec3>> points_;
@@ -199,8 +235,10 @@ private:
     bool have_types_ = false;
     Mark types_mark_;
 
-    // STRUCTURED_POINTS
+    // STRUCTURED_POINTS, STRUCTURED_GRID (with points_), RECTILINEAR_GRID
     std::optional<std::array<std::uint32_t, 3>> dims_;
+    std::array<std::optional<std::vector<double>>, 3> coords_;  // X_, Y_, Z_COORDINATES
+    std::array<Mark, 3> coords_mark_;
     Mark dims_mark_;
     std::array<double, 3> origin_{0, 0, 0};
     std::array<double, 3> spacing_{1, 1, 1};
@@ -237,12 +275,17 @@ Result<void> LegacyParser::parse_header() {
     if (!iequals(kw, "DATASET")) return s_.error("expected 'DATASET', got " + quote(kw));
     auto type = s_.token();
     if (iequals(type, "UNSTRUCTURED_GRID"))
-        structured_points_ = false;
+        dataset_ = Dataset::Unstructured;
     else if (iequals(type, "STRUCTURED_POINTS"))
-        structured_points_ = true;
+        dataset_ = Dataset::StructuredPoints;
+    else if (iequals(type, "STRUCTURED_GRID"))
+        dataset_ = Dataset::StructuredGrid;
+    else if (iequals(type, "RECTILINEAR_GRID"))
+        dataset_ = Dataset::Rectilinear;
     else
         return s_.error("DATASET " + quote(type) +
-                        " is not supported (supported: UNSTRUCTURED_GRID, STRUCTURED_POINTS)");
+                        " is not supported (supported: UNSTRUCTURED_GRID, STRUCTURED_POINTS, STRUCTURED_GRID, "
+                        "RECTILINEAR_GRID; POLYDATA holds surfaces, not volumes)");
     return success();
 }
 
@@ -277,7 +320,7 @@ Result<void> LegacyParser::begin_binary(std::uint64_t count, std::size_t size, s
 }
 
 Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, const LegacyType& t,
-                                                       std::string_view what) {
+                                                       std::string_view what, bool finite) {
     if (t.string) return s_.error(std::string(what) + ": a string array cannot be used as numbers");
     std::vector<double> out;
     if (binary_) {
@@ -287,7 +330,7 @@ Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, cons
         const std::size_t start = s_.pos();
         out.resize(count);
         vtk::decode_doubles(s_.data().data() + start, count, t.type, std::endian::big, out.data());
-        for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t i = 0; finite && i < count; ++i)
             if (!std::isfinite(out[i]))
                 return s_.error_at_byte(start + i * size,
                                         std::string(what) + " value " + std::to_string(i) + " is not finite");
@@ -308,7 +351,7 @@ Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, cons
         if (!v)
             return s_.error("expected a number for " + std::string(what) + " value " + std::to_string(i) + ", got " +
                             quote(tok));
-        if (!std::isfinite(*v))
+        if (finite && !std::isfinite(*v))
             return s_.error(std::string(what) + " value " + std::to_string(i) + " is not finite (" + quote(tok) + ")");
         out[i] = *v;
     }
@@ -412,13 +455,48 @@ Result<std::array<double, 3>> LegacyParser::read_triple(std::string_view what) {
     return v;
 }
 
+Result<void> LegacyParser::read_dimensions() {
+    if (dims_) return s_.error("a second DIMENSIONS");
+    std::array<std::uint32_t, 3> d{};
+    for (auto& v : d) {
+        PTVK_TRY(std::uint64_t x, read_count("a DIMENSIONS value", std::numeric_limits<std::uint32_t>::max()));
+        if (x == 0) return s_.error("DIMENSIONS must be at least 1");
+        v = static_cast<std::uint32_t>(x);
+    }
+    if (std::uint64_t(d[0]) * d[1] * d[2] > std::numeric_limits<std::uint32_t>::max() - 1)
+        return s_.error("DIMENSIONS " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " +
+                        std::to_string(d[2]) + " give more points than 32-bit indices can address");
+    if (points_ && points_->size() != std::uint64_t(d[0]) * d[1] * d[2])
+        return s_.error("DIMENSIONS give " + std::to_string(std::uint64_t(d[0]) * d[1] * d[2]) +
+                        " points, but POINTS declares " + std::to_string(points_->size()));
+    dims_ = d;
+    return success();
+}
+
+// RECTILINEAR_GRID: "X_COORDINATES n type" and n values, one axis each.
+Result<void> LegacyParser::read_coordinates(int axis) {
+    const std::string what = std::string(1, static_cast<char>('X' + axis)) + "_COORDINATES";
+    if (coords_[static_cast<std::size_t>(axis)]) return s_.error("a second " + what);
+    coords_mark_[static_cast<std::size_t>(axis)] = s_.mark();
+    PTVK_TRY(std::uint64_t n, read_count("the " + what + " count", std::numeric_limits<std::uint32_t>::max()));
+    if (dims_ && n != (*dims_)[static_cast<std::size_t>(axis)])
+        return s_.error(what + " declares " + std::to_string(n) + " values, but DIMENSIONS give " +
+                        std::to_string((*dims_)[static_cast<std::size_t>(axis)]));
+    PTVK_TRY(LegacyType t, read_type());
+    PTVK_TRY(coords_[static_cast<std::size_t>(axis)], read_doubles(n, t, what, true));
+    return success();
+}
+
 Result<void> LegacyParser::read_points() {
     if (points_) return s_.error("a second POINTS section");
     points_mark_ = s_.mark();
     // Point ids must fit the engine's uint32 indices (one id is kept spare).
     PTVK_TRY(std::uint64_t n, read_count("the POINTS count", std::numeric_limits<std::uint32_t>::max() - 1));
     PTVK_TRY(LegacyType t, read_type());
-    PTVK_TRY(std::vector<double> xyz, read_doubles(n * 3, t, "POINTS coordinate"));
+    if (dims_ && n != std::uint64_t((*dims_)[0]) * (*dims_)[1] * (*dims_)[2])
+        return s_.error_at(points_mark_, "POINTS declares " + std::to_string(n) + " points, but DIMENSIONS give " +
+                                             std::to_string(std::uint64_t((*dims_)[0]) * (*dims_)[1] * (*dims_)[2]));
+    PTVK_TRY(std::vector<double> xyz, read_doubles(n * 3, t, "POINTS coordinate", true));
     std::vector<glm::dvec3> p(n);
     for (std::size_t i = 0; i < n; ++i) p[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
     points_ = std::move(p);
@@ -540,7 +618,7 @@ Result<void> LegacyParser::read_field(Section section) {
             --a;
             continue;
         }
-        std::string name(aname);
+        std::string name = decode_array_name(aname);
         PTVK_TRY(std::uint64_t ncomp, read_count("the FIELD array component count", 1u << 20));
         if (ncomp == 0) return s_.error("FIELD array '" + name + "' has 0 components");
         PTVK_TRY(std::uint64_t ntuples, read_count("the FIELD array tuple count",
@@ -566,7 +644,7 @@ Result<void> LegacyParser::read_attribute(std::string_view kw) {
     auto name_tok = s_.token();
     if (name_tok.empty())
         return s_.error("unexpected end of file, expected the name of the " + std::string(kw) + " array");
-    std::string name(name_tok);
+    std::string name = decode_array_name(name_tok);
     const std::string what = std::string(kw) + " '" + name + "'";
     if (iequals(kw, "SCALARS")) {
         PTVK_TRY(LegacyType t, read_type());
@@ -659,36 +737,38 @@ Result<TetMesh> LegacyParser::parse() {
                    iequals(kw, "COLOR_SCALARS") || iequals(kw, "LOOKUP_TABLE") || iequals(kw, "GLOBAL_IDS") ||
                    iequals(kw, "PEDIGREE_IDS") || iequals(kw, "EDGE_FLAGS")) {
             PTVK_CHECK_OK(read_attribute(kw));
-        } else if (!structured_points_ && iequals(kw, "POINTS")) {
+        } else if ((dataset_ == Dataset::Unstructured || dataset_ == Dataset::StructuredGrid) &&
+                   iequals(kw, "POINTS")) {
             PTVK_CHECK_OK(read_points());
-        } else if (!structured_points_ && iequals(kw, "CELLS")) {
+        } else if (dataset_ == Dataset::Unstructured && iequals(kw, "CELLS")) {
             PTVK_CHECK_OK(read_cells());
-        } else if (!structured_points_ && iequals(kw, "CELL_TYPES")) {
+        } else if (dataset_ == Dataset::Unstructured && iequals(kw, "CELL_TYPES")) {
             PTVK_CHECK_OK(read_cell_types());
-        } else if (structured_points_ && iequals(kw, "DIMENSIONS")) {
+        } else if (dataset_ != Dataset::Unstructured && iequals(kw, "DIMENSIONS")) {
             dims_mark_ = m;
-            std::array<std::uint32_t, 3> d{};
-            for (auto& v : d) {
-                PTVK_TRY(std::uint64_t x, read_count("a DIMENSIONS value", std::numeric_limits<std::uint32_t>::max()));
-                if (x == 0) return s_.error("DIMENSIONS must be at least 1");
-                v = static_cast<std::uint32_t>(x);
-            }
-            if (std::uint64_t(d[0]) * d[1] * d[2] > std::numeric_limits<std::uint32_t>::max() - 1)
-                return s_.error("DIMENSIONS " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " +
-                                std::to_string(d[2]) + " give more points than 32-bit indices can address");
-            dims_ = d;
-        } else if (structured_points_ && iequals(kw, "ORIGIN")) {
+            PTVK_CHECK_OK(read_dimensions());
+        } else if (dataset_ == Dataset::Rectilinear &&
+                   (iequals(kw, "X_COORDINATES") || iequals(kw, "Y_COORDINATES") || iequals(kw, "Z_COORDINATES"))) {
+            PTVK_CHECK_OK(read_coordinates(std::toupper(static_cast<unsigned char>(kw[0])) - 'X'));
+        } else if (dataset_ == Dataset::StructuredPoints && iequals(kw, "ORIGIN")) {
             PTVK_TRY(origin_, read_triple("an ORIGIN value"));
-        } else if (structured_points_ && (iequals(kw, "SPACING") || iequals(kw, "ASPECT_RATIO"))) {
+        } else if (dataset_ == Dataset::StructuredPoints && (iequals(kw, "SPACING") || iequals(kw, "ASPECT_RATIO"))) {
             PTVK_TRY(spacing_, read_triple("a SPACING value"));
         } else {
             return s_.error("unknown or misplaced keyword " + quote(kw));
         }
     }
-    return structured_points_ ? build_structured_points() : build_unstructured();
+    switch (dataset_) {
+        case Dataset::Unstructured: return build_unstructured();
+        case Dataset::StructuredPoints: return build_structured_points();
+        case Dataset::StructuredGrid: return build_structured_grid();
+        case Dataset::Rectilinear: return build_rectilinear_grid();
+    }
+    return Error::in_file(s_.name(), "unknown dataset");
 }
 
-Result<void> LegacyParser::attach_fields(TetMesh& mesh, const std::vector<std::uint64_t>& cell_first_tet) {
+Result<void> LegacyParser::attach_fields(TetMesh& mesh, const std::vector<std::uint64_t>& cell_first_tet,
+                                         const DerivedPoints* derived) {
     vtk::ScalarNamer namer;
     for (auto& f : fields_) {
         if (f.per_cell) {
@@ -696,13 +776,11 @@ Result<void> LegacyParser::attach_fields(TetMesh& mesh, const std::vector<std::u
             std::vector<double> at_points = cell_to_point(mesh, per_tet);
             mesh.scalars.push_back({namer.unique(f.name), std::move(at_points)});
         } else {
+            if (derived) derived->extend(f.values);
             mesh.scalars.push_back({namer.unique(f.name), std::move(f.values)});
         }
     }
-    if (!opts_.scalar.empty())
-        if (auto r = mesh.select_scalar(opts_.scalar); !r) return Error::in_file(s_.name(), r.error().message);
-    PTVK_CHECK_OK(mesh.validate(s_.name()));
-    return success();
+    return finish_loaded_mesh(mesh, s_.name(), opts_);
 }
 
 Result<TetMesh> LegacyParser::build_unstructured() {
@@ -721,15 +799,81 @@ Result<TetMesh> LegacyParser::build_unstructured() {
                                                 " values, but there are " + std::to_string(cells_n_) + " cells");
     TetMesh mesh;
     vtk::TetConversion conv;
-    if (auto r = vtk::cells_to_tets(cells_, points_->size(), 0, opts_.subdivide_quadratic, mesh.tets, conv); !r)
+    if (auto r = vtk::cells_to_tets(cells_, *points_, points_->size(), 0, opts_.higher_order, mesh.tets, conv); !r)
         return s_.error_at(cells_mark_, r.error().message);
     if (mesh.tets.empty())
         return Error::in_file(s_.name(), "no 3D cells (" + std::to_string(conv.skipped_cells) +
                                              " cells of lower dimension were skipped), so there are zero tetrahedra");
     cells_ = {};
     mesh.positions = std::move(*points_);
-    PTVK_CHECK_OK(attach_fields(mesh, conv.cell_first_tet));
+    conv.derived.finish(mesh);  // face, body and centroid vertices the splits added
+    PTVK_CHECK_OK(attach_fields(mesh, conv.cell_first_tet, &conv.derived));
     return mesh;
+}
+
+// POINT_DATA and CELL_DATA against a grid of npoints / ncells, and the grid
+// having 3D cells at all.
+Result<void> LegacyParser::check_grid_counts(std::uint64_t npoints, std::uint64_t ncells) {
+    const auto d = *dims_;
+    if (have_point_data_ && point_data_n_ != npoints)
+        return s_.error_at(point_data_mark_, "POINT_DATA declares " + std::to_string(point_data_n_) +
+                                                 " values, but DIMENSIONS give " + std::to_string(npoints) + " points");
+    if (have_cell_data_ && cell_data_n_ != ncells)
+        return s_.error_at(cell_data_mark_, "CELL_DATA declares " + std::to_string(cell_data_n_) +
+                                                " values, but DIMENSIONS give " + std::to_string(ncells) + " cells");
+    if (d[0] < 2 || d[1] < 2 || d[2] < 2)
+        return s_.error_at(dims_mark_, "DIMENSIONS " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " +
+                                           std::to_string(d[2]) + " have no 3D cells, so there are zero tetrahedra");
+    return success();
+}
+
+// A grid's points (i fastest) split like every structured volume; split_structured
+// emits the same number of tets for each cell, in VTK's cell order (x fastest).
+Result<TetMesh> LegacyParser::grid_mesh(std::vector<glm::dvec3> positions) {
+    const auto d = *dims_;
+    std::uint64_t ncells = 1;
+    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
+    TetMesh mesh;
+    mesh.positions = std::move(positions);
+    split_structured(d, opts_.split, nullptr, mesh.tets);
+    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
+    std::vector<std::uint64_t> first(have_cell_data_ ? ncells : 0);
+    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
+    PTVK_CHECK_OK(attach_fields(mesh, first));
+    return mesh;
+}
+
+Result<TetMesh> LegacyParser::build_structured_grid() {
+    if (!dims_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no DIMENSIONS");
+    if (!points_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no POINTS section");
+    const auto d = *dims_;
+    std::uint64_t ncells = 1;
+    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
+    PTVK_CHECK_OK(check_grid_counts(points_->size(), ncells));
+    return grid_mesh(std::move(*points_));
+}
+
+Result<TetMesh> LegacyParser::build_rectilinear_grid() {
+    if (!dims_) return Error::in_file(s_.name(), "RECTILINEAR_GRID has no DIMENSIONS");
+    for (int a = 0; a < 3; ++a)
+        if (!coords_[static_cast<std::size_t>(a)])
+            return Error::in_file(s_.name(), "RECTILINEAR_GRID has no " + std::string(1, static_cast<char>('X' + a)) +
+                                                 "_COORDINATES");
+    const auto d = *dims_;
+    std::uint64_t ncells = 1;
+    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
+    PTVK_CHECK_OK(check_grid_counts(std::uint64_t(d[0]) * d[1] * d[2], ncells));
+    // Each axis is backed by file bytes, but their product is not: without
+    // an array of the grid's size in the file, the grid would be as large as
+    // three short axes claim.
+    if (!grid_backed_) return Error::in_file(s_.name(), "RECTILINEAR_GRID has no point or cell data to render");
+    const auto &x = *coords_[0], &y = *coords_[1], &z = *coords_[2];
+    std::vector<glm::dvec3> p;
+    p.reserve(std::size_t(d[0]) * d[1] * d[2]);
+    for (std::uint32_t k = 0; k < d[2]; ++k)
+        for (std::uint32_t j = 0; j < d[1]; ++j)
+            for (std::uint32_t i = 0; i < d[0]; ++i) p.emplace_back(x[i], y[j], z[k]);
+    return grid_mesh(std::move(p));
 }
 
 Result<TetMesh> LegacyParser::build_structured_points() {

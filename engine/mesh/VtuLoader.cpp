@@ -22,6 +22,7 @@
 #include "core/BinaryReader.hpp"
 #include "core/TextReader.hpp"
 #include "mesh/Base64.hpp"
+#include "mesh/LoaderSupport.hpp"
 #include "mesh/MeshLoader.hpp"
 #include "mesh/VtkCells.hpp"
 
@@ -452,6 +453,7 @@ private:
     std::uint64_t read_word(std::string_view bytes, std::size_t index) const;
 
     Result<void> read_piece(const XmlNode& piece, std::size_t piece_index);
+    Result<void> read_polyhedron_faces(const XmlNode& cells, vtk::CellArrays& cell_arrays);
     Result<void> read_fields(const XmlNode& section, bool per_cell, std::uint64_t count, std::size_t piece_index);
 
     const std::string& name_;
@@ -842,6 +844,35 @@ Result<void> VtuParser::read_fields(const XmlNode& section, bool per_cell, std::
     return success();
 }
 
+// Polyhedra (type 42): <Cells> also holds "faces" and "faceoffsets" (the
+// end of each cell's face stream, -1 for other cells); the face streams are
+// checked and attached by vtk::attach_vtu_faces.
+Result<void> VtuParser::read_polyhedron_faces(const XmlNode& cells, vtk::CellArrays& cell_arrays) {
+    if (std::find(cell_arrays.types.begin(), cell_arrays.types.end(), vtk::kPolyhedron) == cell_arrays.types.end())
+        return success();
+    const XmlNode* faces_n = nullptr;
+    const XmlNode* offsets_n = nullptr;
+    for (auto ci : cells.children) {
+        const XmlNode& n = doc_.nodes[ci];
+        if (n.name != "DataArray") continue;
+        if (attr(n, "Name") == "faces") faces_n = &n;
+        if (attr(n, "Name") == "faceoffsets") offsets_n = &n;
+    }
+    if (!faces_n || !offsets_n)
+        return err(cells, "<Cells> holds polyhedra (VTK type 42) but no DataArray named '" +
+                              std::string(!faces_n ? "faces" : "faceoffsets") + "'");
+    PTVK_TRY(ArrayInfo fa, array_info(*faces_n));
+    PTVK_TRY(ArrayInfo oa, array_info(*offsets_n));
+    if (fa.is_string || oa.is_string) return err(cells, "the faces or faceoffsets DataArray has type String");
+    PTVK_TRY(std::vector<std::int64_t> offsets, read_ints(oa, cell_arrays.cell_count(), "faceoffsets"));
+    std::int64_t nfaces = 0;
+    for (auto o : offsets) nfaces = std::max(nfaces, o);
+    PTVK_TRY(std::vector<std::int64_t> faces, read_ints(fa, static_cast<std::uint64_t>(nfaces), "faces"));
+    if (auto r = vtk::attach_vtu_faces(cell_arrays, std::move(faces), offsets); !r)
+        return err(*offsets_n, r.error().message);
+    return success();
+}
+
 Result<void> VtuParser::read_piece(const XmlNode& piece, std::size_t piece_index) {
     const std::uint64_t max_points = std::numeric_limits<std::uint32_t>::max() - 1 - mesh_.positions.size();
     PTVK_TRY(std::uint64_t np, uint_attr(piece, "NumberOfPoints", max_points));
@@ -898,7 +929,9 @@ Result<void> VtuParser::read_piece(const XmlNode& piece, std::size_t piece_index
         PTVK_TRY(cell_arrays.types, read_ints(ta, nc, "types"));
         for (std::size_t c = 0; c < nc; ++c)
             if (auto r = vtk::check_cell_type(cell_arrays.types[c], c); !r) return err(*types_n, r.error().message);
-        if (auto r = vtk::cells_to_tets(cell_arrays, np, base, opts_.subdivide_quadratic, mesh_.tets, conv_); !r)
+        PTVK_CHECK_OK(read_polyhedron_faces(*cells, cell_arrays));
+        if (auto r = vtk::cells_to_tets(cell_arrays, mesh_.positions, np, base, opts_.higher_order, mesh_.tets, conv_);
+            !r)
             return err(*conn_n, r.error().message);
     }
     if (const XmlNode* pd = child(piece, "PointData")) PTVK_CHECK_OK(read_fields(*pd, false, np, piece_index));
@@ -922,9 +955,11 @@ Result<TetMesh> VtuParser::parse() {
     if (mesh_.tets.empty())
         return Error::in_file(name_, "no 3D cells (" + std::to_string(conv_.skipped_cells) +
                                          " cells of lower dimension were skipped), so there are zero tetrahedra");
+    conv_.derived.finish(mesh_);  // vertices added by the cell splits
     vtk::ScalarNamer namer;
     for (auto& f : fields_) {
         if (f.pieces != npieces) continue;  // an array missing from some piece
+        if (!f.per_cell) conv_.derived.extend(f.values);
         if (f.per_cell) {
             auto per_tet = vtk::cell_values_to_tets(f.values, conv_.cell_first_tet, mesh_.tets.size());
             std::vector<double> at_points = cell_to_point(mesh_, per_tet);
@@ -933,9 +968,7 @@ Result<TetMesh> VtuParser::parse() {
             mesh_.scalars.push_back({namer.unique(f.name), std::move(f.values)});
         }
     }
-    if (!opts_.scalar.empty())
-        if (auto r = mesh_.select_scalar(opts_.scalar); !r) return Error::in_file(name_, r.error().message);
-    PTVK_CHECK_OK(mesh_.validate(name_));
+    PTVK_CHECK_OK(finish_loaded_mesh(mesh_, name_, opts_));
     return std::move(mesh_);
 }
 

@@ -155,4 +155,14 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
 // Loads or generates the scene's mesh, with the scalar selected.
 Result<TetMesh> load_scene_mesh(const MeshSource& source);
 
+// The mesh as every renderer (render, bench, reference, explore) takes it:
+// load_scene_mesh, then a mesh without a point scalar is refused, naming
+// the file and what the transfer function needs, unless the transfer
+// function is constant (the same colour and tau at every control point),
+// which needs no scalar.
+Result<TetMesh> load_render_mesh(const Scene& scene);
+
+// True if the transfer function gives one colour and tau whatever s is.
+bool is_constant(const TransferFunction& tf);
+
 }  // namespace ptvk

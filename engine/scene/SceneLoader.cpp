@@ -191,7 +191,17 @@ Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
     }
     PTVK_CHECK_OK(r.string("q_variable", m.options.q_variable));
     PTVK_CHECK_OK(r.choice("endian", m.options.endian, {"auto", "little", "big"}));
-    PTVK_CHECK_OK(r.boolean("subdivide_quadratic", m.options.subdivide_quadratic));
+    if (r.has("subdivide_quadratic"))
+        return r.err("$.mesh.subdivide_quadratic",
+                     "was replaced by \"higher_order\": \"corners\" | \"subdivide\" (true is \"subdivide\"), which "
+                     "now covers every quadratic cell type");
+    std::string higher_order = "corners";
+    PTVK_CHECK_OK(r.choice("higher_order", higher_order, {"corners", "subdivide"}));
+    m.options.higher_order = higher_order == "corners" ? HigherOrder::Corners : HigherOrder::Subdivide;
+    std::string non_finite = "error";
+    PTVK_CHECK_OK(r.choice("non_finite", non_finite, {"error", "drop"}));
+    m.options.non_finite =
+        non_finite == "error" ? MeshLoadOptions::NonFinite::Error : MeshLoadOptions::NonFinite::Drop;
     if (r.has("raw")) {
         ObjectReader raw(r.at("raw"), "$.mesh.raw", ctx.file);
         PTVK_CHECK_OK(raw.check_object());
@@ -469,6 +479,27 @@ std::string MeshSource::describe() const {
                std::to_string(g.cells[2]) + (g.split == HexSplit::Five ? " (5 tets/cell)" : " (6 tets/cell)");
     }
     return file.string();
+}
+
+bool is_constant(const TransferFunction& tf) {
+    for (const auto& p : tf.points)
+        if (p.color != tf.points.front().color || p.tau != tf.points.front().tau) return false;
+    return true;
+}
+
+Result<TetMesh> load_render_mesh(const Scene& scene) {
+    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    if (mesh.scalars.empty() && !is_constant(scene.tf)) {
+        const auto& pts = scene.tf.points;
+        return Error::in_file(scene.mesh.describe(),
+                              "has no point scalar, but the transfer function maps one to colour and opacity (" +
+                                  std::to_string(pts.size()) + " control points from s = " +
+                                  std::to_string(pts.front().s) + " to " + std::to_string(pts.back().s) +
+                                  (scene.tf.normalized ? ", normalized to the scalar's range" : "") +
+                                  "): add point or cell data to the file, or give every control point the same "
+                                  "colour and tau");
+    }
+    return mesh;
 }
 
 Result<TetMesh> load_scene_mesh(const MeshSource& source) {

@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     ptvk::MeshLoadOptions opts;
     // Odd-sized inputs also exercise the quadratic-tet subdivision.
-    opts.subdivide_quadratic = (size & 1) != 0;
+    opts.higher_order = (size & 1) != 0 ? ptvk::HigherOrder::Subdivide : ptvk::HigherOrder::Corners;
     auto r = ptvk::parse_gmsh("fuzz.msh", std::string_view(reinterpret_cast<const char*>(data), size), opts);
     if (r.ok()) (void)r->tet_count();
     return 0;

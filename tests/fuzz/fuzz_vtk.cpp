@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     ptvk::MeshLoadOptions opts;
     if (size > 0 && data[0] == 0xff) {
-        opts.subdivide_quadratic = true;
+        opts.higher_order = ptvk::HigherOrder::Subdivide;
         opts.split = ptvk::HexSplit::Six;
         ++data;
         --size;

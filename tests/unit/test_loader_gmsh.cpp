@@ -141,7 +141,7 @@ TEST(LoaderGmsh, QuadraticTetKeepsCornersOrSubdividesIntoEight) {
     EXPECT_EQ(corners->scalar()[0], 42.0);
 
     MeshLoadOptions opts;
-    opts.subdivide_quadratic = true;
+    opts.higher_order = HigherOrder::Subdivide;
     auto fine = load("gmsh/tet10.msh", opts);
     ASSERT_TRUE(fine.ok()) << fine.error().message;
     ASSERT_EQ(fine->tet_count(), 8u);
@@ -217,9 +217,9 @@ TEST(LoaderGmshErrors, BadNodesAndElements) {
     // Non-finite coordinate (line 12).
     e = msh_error(replace(good, "1 0 0\n0 1 0", "1 nan 0\n0 1 0"));
     EXPECT_NE(e.find("bad.msh:12: node 1 y is not finite"), std::string::npos) << e;
-    // Unsupported 3D type (hex27) in a 3D block.
-    e = msh_error(replace(good, "3 1 4 1\n", "3 1 12 1\n"));
-    EXPECT_NE(e.find("bad.msh:18: element block 0 has unsupported 3D element type 12"), std::string::npos) << e;
+    // Unsupported 3D type (a number gmsh does not define) in a 3D block.
+    e = msh_error(replace(good, "3 1 4 1\n", "3 1 1000 1\n"));
+    EXPECT_NE(e.find("bad.msh:18: element block 0 has unsupported 3D element type 1000"), std::string::npos) << e;
     // Blocks holding more nodes / elements than the header declares.
     e = msh_error(replace(good, "3 1 0 4\n", "3 1 0 5\n"));
     EXPECT_NE(e.find("bad.msh:6:"), std::string::npos) << e;
@@ -258,8 +258,10 @@ TEST(LoaderGmshErrors, BadDataSections) {
     // Lines 21.. are the data section.
     std::string e = msh_error(good + "$NodeData\n1\n\"t\"\n1\n0.0\n3\n0\n1\n1\n7 1\n$EndNodeData\n");
     EXPECT_NE(e.find("bad.msh:30: node data for unknown node tag 7"), std::string::npos) << e;
+    // A non-finite value in the selected scalar (the only one) is refused
+    // after reading, naming the array and the vertex.
     e = msh_error(good + "$NodeData\n1\n\"t\"\n1\n0.0\n3\n0\n1\n1\n1 inf\n$EndNodeData\n");
-    EXPECT_NE(e.find("bad.msh:30: node 1 data value is not finite"), std::string::npos) << e;
+    EXPECT_NE(e.find("bad.msh: the selected scalar 't' is not finite at vertex 0"), std::string::npos) << e;
     e = msh_error(good + "$NodeData\n1\n\"t\"\n1\n0.0\n2\n0\n1\n1 1\n$EndNodeData\n");
     EXPECT_NE(e.find("at least 3 are needed"), std::string::npos) << e;
     e = msh_error(kHead + "$NodeData\n0\n0\n3\n0\n1\n0\n$EndNodeData\n" + kNodes + kElements);

@@ -219,7 +219,7 @@ TEST(VtkLegacyLoader, QuadraticTetKeepsCornersOrSubdividesIntoEight) {
     EXPECT_EQ(corners->tets[0], (Tet{0, 1, 2, 3}));
 
     MeshLoadOptions opts;
-    opts.subdivide_quadratic = true;
+    opts.higher_order = HigherOrder::Subdivide;
     auto sub = load_file("quadratic_tet.vtk", opts);
     ASSERT_TRUE(sub.ok()) << error_of(sub);
     ASSERT_EQ(sub->tet_count(), 8u);
@@ -380,17 +380,18 @@ TEST(VtkLegacyLoader, BadFormatAndDataset) {
     auto d = load_text("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n");
     EXPECT_HAS(error_of(d), "mem.vtk:4:");
     EXPECT_HAS(error_of(d), "'POLYDATA'");
-    auto g = load_text("# vtk DataFile Version 3.0\nt\nASCII\nDATASET RECTILINEAR_GRID\n");
-    EXPECT_HAS(error_of(g), "'RECTILINEAR_GRID' is not supported");
+    auto g = load_text("# vtk DataFile Version 3.0\nt\nASCII\nDATASET GRAPH\n");
+    EXPECT_HAS(error_of(g), "'GRAPH' is not supported");
+    EXPECT_HAS(error_of(g), "STRUCTURED_GRID, RECTILINEAR_GRID");
 }
 
 TEST(VtkLegacyLoader, Unsupported3DCellNamesTypeAndIndex) {
-    auto r = load_text(kHead + kPoints + "CELLS 2 14\n4 0 1 2 3\n8 0 1 2 3 0 1 2 3\nCELL_TYPES 2\n10\n25\n");
+    auto r = load_text(kHead + kPoints + "CELLS 2 14\n4 0 1 2 3\n8 0 1 2 3 0 1 2 3\nCELL_TYPES 2\n10\n41\n");
     ASSERT_FALSE(r.ok());
     EXPECT_HAS(error_of(r), "mem.vtk:10:");
     EXPECT_HAS(error_of(r), "cell 1");
-    EXPECT_HAS(error_of(r), "type 25");
-    EXPECT_HAS(error_of(r), "quadratic hexahedron");
+    EXPECT_HAS(error_of(r), "type 41");
+    EXPECT_HAS(error_of(r), "convex point set");
     auto u = load_text(kHead + kPoints + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n99\n");
     EXPECT_HAS(error_of(u), "cell 0 has unknown VTK cell type 99");
 }
@@ -419,8 +420,8 @@ TEST(VtkLegacyLoader, NonFiniteCoordinatesAndScalars) {
     EXPECT_HAS(error_of(p), "not finite");
     auto s = load_text(kHead + kPoints + kCells +
                        "POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE default\n1\n2\ninf\n4\n");
-    EXPECT_HAS(error_of(s), "mem.vtk:16:");
-    EXPECT_HAS(error_of(s), "SCALARS 's' value 2 is not finite");
+    // The selected scalar: refused after reading, naming it and the vertex.
+    EXPECT_HAS(error_of(s), "mem.vtk: the selected scalar 's' is not finite at vertex 2");
     auto v = load_text(kHead + kPoints + kCells + "POINT_DATA 4\nVECTORS w float\n1 2 3 1 2 3 1 2 3 1 2 -inf\n");
     EXPECT_HAS(error_of(v), "not finite");
 }

@@ -343,7 +343,7 @@ TEST(VtuLoader, QuadraticTetCornersOrEight) {
     ASSERT_TRUE(corners.ok()) << error_of(corners);
     EXPECT_EQ(corners->tet_count(), 1u);
     MeshLoadOptions opts;
-    opts.subdivide_quadratic = true;
+    opts.higher_order = HigherOrder::Subdivide;
     auto eight = load_text(write_vtu(arrays, 10, 1, {}), opts);
     ASSERT_TRUE(eight.ok()) << error_of(eight);
     EXPECT_EQ(eight->tet_count(), 8u);
@@ -487,8 +487,8 @@ TEST(VtuLoader, UnknownTypes) {
     cell.replace(cell.find(">10<"), 4, ">99<");
     EXPECT_HAS(error_of(load_text(cell)), "mem.vtu:10: cell 0 has unknown VTK cell type 99");
     std::string quad = one_tet(points_ascii("0 0 0 1 0 0 0 1 0 0 0 1"));
-    quad.replace(quad.find(">10<"), 4, ">25<");
-    EXPECT_HAS(error_of(load_text(quad)), "VTK cell type 25 (quadratic hexahedron), which is not supported");
+    quad.replace(quad.find(">10<"), 4, ">37<");
+    EXPECT_HAS(error_of(load_text(quad)), "(triquadratic pyramid, VTK type 37) is not supported");
     auto fmt = load_text(one_tet("<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"hex\">0</DataArray>"));
     EXPECT_HAS(error_of(fmt), "unknown format 'hex'");
     auto poly = load_text("<VTKFile type=\"PolyData\"><PolyData/></VTKFile>");
