@@ -58,7 +58,7 @@ int cmd_info(int argc, char** argv) {
     // Arrays that are not rendered may hold NaN or Inf; say which.
     for (const auto& f : m.scalars)
         if (const std::size_t bad = non_finite_count(f); bad > 0)
-            std::printf("non-finite:  %s: %zu of %zu values (not selectable for rendering)\n", f.name.c_str(), bad,
+            std::printf("non-finite:  %s: %zu of %zu values (as the selected scalar: an error, or mesh.non_finite \"drop\")\n", f.name.c_str(), bad,
                         f.values.size());
     if (m.dropped_non_finite_tets > 0)
         std::printf("dropped:     %llu tets touching a non-finite selected scalar (mesh.non_finite \"drop\")\n",

@@ -1,0 +1,23 @@
+# (Named to sort after cli_tests.cmake, which defines ptvk_cli.)
+# Legacy VTK grids, higher-order and polyhedral cells, data that is not
+# perfectly clean (issue 16): the binary on small committed files.
+set(VTKDATA ${CMAKE_CURRENT_SOURCE_DIR}/data/vtk)
+set(CELLSCENES ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes)
+ptvk_cli(info_structured_grid ok "scalars: +temperature K\\* zone" info ${VTKDATA}/structured_grid.vtk)
+ptvk_cli(info_rectilinear_grid ok "tets: +12" info ${VTKDATA}/rectilinear_grid.vtk --split six)
+ptvk_cli(info_polyhedra ok "vertices: +22" info ${VTKDATA}/polyhedra.vtk)
+ptvk_cli(info_non_star_polyhedron fail "non_star_polyhedron.vtk:8: cell 0 .polyhedron, VTK type 42. is not star-shaped" info ${VTKDATA}/non_star_polyhedron.vtk)
+ptvk_cli(info_lists_non_finite_arrays ok "non-finite: +Nodal Stress-normed: 2 of 5 values" info ${VTKDATA}/non_finite_field.vtk)
+ptvk_cli(info_non_finite_selected fail "non_finite_field.vtk: the selected scalar 'Nodal Stress-normed' is not finite at vertex 1" info ${VTKDATA}/non_finite_field.vtk --scalar "Nodal Stress-normed")
+ptvk_cli(scene_higher_order_set ok "tets: +32" info ${CELLSCENES}/cells_polyhedra.json --set mesh.higher_order=subdivide)
+ptvk_cli(scene_higher_order_bad fail "\\$\\.mesh\\.higher_order: must be one of corners, subdivide" info ${CELLSCENES}/cells_polyhedra.json --set mesh.higher_order=all)
+ptvk_cli(scene_subdivide_quadratic_renamed fail "\\$\\.mesh\\.subdivide_quadratic: was replaced by .higher_order." info ${CELLSCENES}/cells_polyhedra.json --set mesh.subdivide_quadratic=true)
+ptvk_cli(scene_non_finite_bad fail "\\$\\.mesh\\.non_finite: must be one of error, drop" info ${CELLSCENES}/cells_polyhedra.json --set mesh.non_finite=keep)
+ptvk_cli(info_non_finite_drop ok "dropped: +1 tets" info ${CELLSCENES}/cells_nan_drop.json)
+ptvk_cli(info_non_finite_error fail "nan_scalar.vtk: the selected scalar 's' is not finite at vertex 4" info ${CELLSCENES}/cells_nan_drop.json --set mesh.non_finite=error)
+ptvk_cli(render_no_scalar fail "no_scalars.vtk: has no point scalar, but the transfer function maps one" render ${CELLSCENES}/cells_no_scalars.json -o ${CMAKE_CURRENT_BINARY_DIR}/no_scalars.png)
+ptvk_cli(render_no_scalar_constant_tf ok "wrote .*no_scalars_const.png" render ${CELLSCENES}/cells_no_scalars.json
+         "--set" "transfer_function.points=[{\"s\":0,\"tau\":1},{\"s\":1,\"tau\":1}]" -o ${CMAKE_CURRENT_BINARY_DIR}/no_scalars_const.png --validate)
+add_test(NAME cli_render_reports_dropped_tets COMMAND ${EXPECT} ok "\"dropped_non_finite_tets\": 1" -- bash -c "$<TARGET_FILE:ptvk> render ${CELLSCENES}/cells_nan_drop.json -o ${CMAKE_CURRENT_BINARY_DIR}/nan_drop.exr -q --validate && cat ${CMAKE_CURRENT_BINARY_DIR}/nan_drop.report.json")
+set_tests_properties(cli_render_reports_dropped_tets PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
+ptvk_cli(render_polyhedra ok "wrote .*polyhedra.png" render ${CELLSCENES}/cells_polyhedra.json -o ${CMAKE_CURRENT_BINARY_DIR}/polyhedra.png --validate)
