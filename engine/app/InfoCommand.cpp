@@ -21,18 +21,19 @@ Result<TetMesh> load_for_info(const CommonArgs& a, std::string& label) {
     opts.q_file = extra_value(a, "--q");
     if (auto v = extra_value(a, "--q-variable"); !v.empty()) opts.q_variable = v;
     if (extra_value(a, "--split") == "six") opts.split = HexSplit::Six;
+    if (extra_value(a, "--higher-order") == "subdivide") opts.higher_order = HigherOrder::Subdivide;
     return load_mesh_file(p, opts);
 }
 }  // namespace
 
 int cmd_info(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {"--scalar", "--q", "--q-variable", "--split"}, {});
+    auto args = parse_args(argc, argv, 2, {"--scalar", "--q", "--q-variable", "--split", "--higher-order"}, {});
     if (!args) {
         std::fprintf(stderr, "ptvk info: %s\n", args.error().message.c_str());
         return 2;
     }
     if (args->positional.size() != 1) {
-        std::fprintf(stderr, "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split five|six]\n");
+        std::fprintf(stderr, "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split five|six] [--higher-order corners|subdivide]\n");
         return 2;
     }
     std::string label;

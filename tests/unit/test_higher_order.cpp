@@ -335,3 +335,23 @@ TEST(HigherOrderCells, WrongPointCountsNameTheCell) {
     // A biquadratic quad is 2D: skipped, so the file has no volume.
     EXPECT_HAS(error_of(parse_vtk_legacy("mem.vtk", one_cell_vtk(28, hex_nodes(9)))), "no 3D cells");
 }
+
+TEST(HigherOrderCells, CommittedFilesOfMixedQuadraticCellsFillTheirVolume) {
+    // tests/data: a 20-node hex, 15-node wedge and 13-node pyramid (legacy
+    // VTK), and the same shapes as gmsh hex20, prism15 and pyramid14.
+    MeshLoadOptions sub;
+    sub.higher_order = HigherOrder::Subdivide;
+    for (const char* rel : {"vtk/quadratic_cells.vtk", "gmsh/second_order.msh"}) {
+        SCOPED_TRACE(rel);
+        const std::string path = test_data_path(rel);
+        const bool vtk = std::string(rel).starts_with("vtk");
+        auto corners = vtk ? load_with(parse_vtk_legacy, path) : load_with(parse_gmsh, path);
+        auto fine = vtk ? load_with(parse_vtk_legacy, path, sub) : load_with(parse_gmsh, path, sub);
+        ASSERT_TRUE(corners.ok()) << error_of(corners);
+        ASSERT_TRUE(fine.ok()) << error_of(fine);
+        EXPECT_NEAR(total_abs_volume(*corners), 1.0 + 0.5 + 1.0 / 3.0, 1e-12);
+        EXPECT_NEAR(total_abs_volume(*fine), 1.0 + 0.5 + 1.0 / 3.0, 1e-12);
+        EXPECT_EQ(fine->tet_count(), vtk ? 8 * 6 + 8 * 3 + 6 * 2 + 4 : 8 * 6 + 8 * 3 + 6 * 2 + 4);
+        EXPECT_GT(fine->tet_count(), 4 * corners->tet_count());
+    }
+}
