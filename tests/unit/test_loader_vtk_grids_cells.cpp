@@ -237,3 +237,44 @@ TEST(VtkLegacyData, ArrayNamesAreDecodedAsVtkWritesThem) {
     ASSERT_TRUE(m.ok()) << error_of(m);
     EXPECT_EQ(m->scalars[0].name, "a b%c/d%zz");  // "%zz" is not an escape and stays
 }
+
+// Files written by VTK 9.1 itself (scripts/make_vtk_cells_data.py): the
+// strongest check that the reader follows what VTK writes (the 5.1 layout
+// with a polyhedron's face stream in CONNECTIVITY, "%20" in FIELD names,
+// binary grids).
+TEST(VtkWrittenFiles, GridsQuadraticHexAndPolyhedraWrittenByVtkLoad) {
+    auto path = [](const std::string& f) { return test_data_path("vtk/written_by_vtk/" + f); };
+    for (const char* f : {"structured_grid_ascii.vtk", "structured_grid_binary.vtk"}) {
+        SCOPED_TRACE(f);
+        auto m = load_with(parse_vtk_legacy, path(f));
+        ASSERT_TRUE(m.ok()) << error_of(m);
+        EXPECT_EQ(m->vertex_count(), 24u);
+        EXPECT_EQ(m->tet_count(), 2u * 3u * 1u * 5u);
+        ASSERT_EQ(m->scalars.size(), 1u);
+        EXPECT_EQ(m->scalars[0].name, "Nodal Stress");
+        EXPECT_EQ(m->scalars[0].values[23], 23.0);
+        // x = i + 0.1 j, z = k + 0.25 i: a sheared box of volume 2 * 3 * 1.
+        EXPECT_NEAR(total_abs_volume(*m), 6.0, 1e-6);
+    }
+    auto r = load_with(parse_vtk_legacy, path("rectilinear_grid_binary.vtk"));
+    ASSERT_TRUE(r.ok()) << error_of(r);
+    EXPECT_NEAR(total_abs_volume(*r), 3.0 * 2.0 * 2.0, 1e-12);
+    MeshLoadOptions sub;
+    sub.higher_order = HigherOrder::Subdivide;
+    auto q = load_with(parse_vtk_legacy, path("quadratic_hex.vtk"), sub);
+    ASSERT_TRUE(q.ok()) << error_of(q);
+    EXPECT_EQ(q->vertex_count(), 27u);
+    for (std::size_t i = 20; i < 27; ++i) {
+        const glm::dvec3 p = q->positions[i];
+        EXPECT_NEAR(q->scalar()[i], p.x * p.x + p.y * p.z, 1e-6) << "derived vertex " << i;
+    }
+    for (const char* f : {"polyhedron_ascii.vtk", "polyhedron_binary.vtk", "polyhedron.vtu"}) {
+        SCOPED_TRACE(f);
+        const bool xml = std::string(f).ends_with(".vtu");
+        auto m = xml ? load_with(parse_vtu, path(f)) : load_with(parse_vtk_legacy, path(f));
+        ASSERT_TRUE(m.ok()) << error_of(m);
+        EXPECT_EQ(m->tet_count(), 12u + 1u);
+        EXPECT_EQ(m->positions[9], glm::dvec3(0.5, 0.5, 0.5));
+        EXPECT_NEAR(total_abs_volume(*m), 1.0 + 1.0 / 6.0, 1e-6);
+    }
+}
