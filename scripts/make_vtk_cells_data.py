@@ -8,6 +8,9 @@ only to regenerate them.
   rectilinear_grid_binary.vtk          3x2x2 grid with uneven axes, point array "rho"
   quadratic_hex.vtk                    one 20-node hexahedron (type 25), point array q = x^2 + y z
   polyhedron_{ascii,binary}.vtk, .vtu  a unit-cube polyhedron (type 42) and a tet
+  lagrange_order2.vtk                  an order-2 Lagrange hexahedron (72) on the unit cube and an
+                                       order-2 Lagrange wedge (73) beside it, points where VTK's own
+                                       parametric coordinates put them, point array q = x^2 + y z
 """
 import os
 import sys
@@ -108,10 +111,38 @@ def polyhedron():
     w.Write()
 
 
+def lagrange_order2():
+    g = vtk.vtkUnstructuredGrid()
+    pts = vtk.vtkPoints()
+    values = []
+    for cls, n, offset in ((vtk.vtkLagrangeHexahedron, 27, 0.0), (vtk.vtkLagrangeWedge, 18, 1.0)):
+        c = cls()
+        c.GetPointIds().SetNumberOfIds(n)
+        c.GetPoints().SetNumberOfPoints(n)
+        for i in range(n):
+            c.GetPointIds().SetId(i, i)
+        if cls is vtk.vtkLagrangeWedge:
+            c.SetOrder(2, 2, 2, n)
+        else:
+            c.SetOrder(2, 2, 2)
+        c.Initialize()
+        pc = c.GetParametricCoords()
+        ids = vtk.vtkIdList()
+        for i in range(n):
+            x, y, z = pc[3 * i] + offset, pc[3 * i + 1], pc[3 * i + 2]
+            ids.InsertNextId(pts.InsertNextPoint(x, y, z))
+            values.append(x * x + y * z)
+        g.SetPoints(pts)
+        g.InsertNextCell(c.GetCellType(), ids)
+    point_array(g, "q", values)
+    legacy(g, "lagrange_order2.vtk", False)
+
+
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     structured_grid()
     rectilinear_grid()
     quadratic_hex()
     polyhedron()
+    lagrange_order2()
     print("wrote", sorted(os.listdir(OUT)), file=sys.stderr)

@@ -135,12 +135,17 @@ Result<void> convert_higher_order(std::int64_t type, std::span<const std::uint32
             q.shape = lagrange_shape(type);
             const std::uint64_t p = lagrange_order(q.shape, id.size());
             const bool linear = p == 1;
-            // Order 2 tets list their nodes as VTK_QUADRATIC_TETRA does.
-            const bool as_quadratic = p == 2 && q.shape == QuadraticShape::Tetra;
+            // At order 2 the Lagrange tet, hex and wedge list their nodes
+            // exactly as the complete quadratic sets of HigherOrder.hpp
+            // (VTK 9.1's GetParametricCoords: corners, edges 01 12 32 03
+            // 45 56 76 47 04 15 26 37, faces -x +x -y +y -z +z, body; the
+            // wedge's quad faces (0,1,4,3) (1,2,5,4) (2,0,3,5)). VTK has no
+            // Lagrange pyramid class whose order-2 layout could be checked.
+            const bool as_quadratic = p == 2 && q.shape != QuadraticShape::Pyramid;
             if (mode == HigherOrder::Subdivide && !linear && !as_quadratic)
                 return Error{cell_label(c, type) + " has order " + std::to_string(p) +
                              "; mesh.higher_order \"subdivide\" handles quadratic cells and order-2 Lagrange "
-                             "tetrahedra, use \"corners\" for this file"};
+                             "tetrahedra, hexahedra and wedges, use \"corners\" for this file"};
             if (linear || mode == HigherOrder::Corners) {
                 std::copy_n(id.begin(), corner_count(q.shape), q.node.begin());
                 split_quadratic(q, HigherOrder::Corners, conv.derived, out);

@@ -162,7 +162,9 @@ std::vector<Case> cases() {
             {"biquadratic quadratic wedge 32", 32, wedge_nodes(18), 0.5, in_wedge},
             {"quadratic pyramid 27", 27, pyramid_nodes(), 1.0 / 3.0, in_pyramid},
             {"quadratic tetra 24", 24, tet_nodes(), 1.0 / 6.0, in_tet},
-            {"Lagrange tetrahedron 71 (order 2)", 71, tet_nodes(), 1.0 / 6.0, in_tet}};
+            {"Lagrange tetrahedron 71 (order 2)", 71, tet_nodes(), 1.0 / 6.0, in_tet},
+            {"Lagrange hexahedron 72 (order 2)", 72, hex_nodes(27), 1.0, in_hex},
+            {"Lagrange wedge 73 (order 2)", 73, wedge_nodes(18), 0.5, in_wedge}};
 }
 
 void expect_tiles_cell(const TetMesh& m, double volume) {
@@ -354,4 +356,34 @@ TEST(HigherOrderCells, CommittedFilesOfMixedQuadraticCellsFillTheirVolume) {
         EXPECT_EQ(fine->tet_count(), vtk ? 8 * 6 + 8 * 3 + 6 * 2 + 4 : 8 * 6 + 8 * 3 + 6 * 2 + 4);
         EXPECT_GT(fine->tet_count(), 4 * corners->tet_count());
     }
+}
+
+TEST(HigherOrderCells, Order2LagrangeCellsWrittenByVtkSubdivideAlongVtksOwnNodeOrder) {
+    // scripts/make_vtk_cells_data.py: VTK 9.1 placed every node at its own
+    // parametric coordinates (unit-cube hex, wedge beside it at x in [1,2]),
+    // with q = x^2 + y z. A node order that differs from VTK's overlaps the
+    // sub-cells: more volume, unpaired inner faces, a worse interpolant.
+    const std::string path = test_data_path("vtk/written_by_vtk/lagrange_order2.vtk");
+    MeshLoadOptions sub;
+    sub.higher_order = HigherOrder::Subdivide;
+    auto m = load_with(parse_vtk_legacy, path, sub);
+    auto c = load_with(parse_vtk_legacy, path);
+    ASSERT_TRUE(m.ok()) << error_of(m);
+    ASSERT_TRUE(c.ok()) << error_of(c);
+    EXPECT_EQ(m->vertex_count(), 45u);  // complete node sets: nothing to derive
+    EXPECT_NEAR(total_abs_volume(*m), 1.5, 1e-6);
+    // The cube's surface and the wedge's (they do not share vertex ids).
+    EXPECT_NEAR(unpaired_face_area(*m), 6.0 + (1.0 + 2.0 + std::sqrt(2.0)), 1e-5);
+    auto err = [](const TetMesh& mesh) {
+        double worst = 0;
+        for (double x = 0.05; x < 1.0; x += 0.1)
+            for (double y = 0.05; y < 1.0; y += 0.1)
+                for (double z = 0.05; z < 1.0; z += 0.1) {
+                    const auto v = interpolate(mesh, {x, y, z});
+                    EXPECT_TRUE(v.has_value());
+                    if (v) worst = std::max(worst, std::abs(*v - (x * x + y * z)));
+                }
+        return worst;
+    };
+    EXPECT_LT(err(*m), 0.4 * err(*c));
 }
