@@ -11,6 +11,10 @@ only to regenerate them.
   lagrange_order2.vtk                  an order-2 Lagrange hexahedron (72) on the unit cube and an
                                        order-2 Lagrange wedge (73) beside it, points where VTK's own
                                        parametric coordinates put them, point array q = x^2 + y z
+  quadratic_cells_vtk.vtk              one each of VTK 24, 25, 26, 27, 29, 32, 33 side by side, nodes at
+                                       VTK's parametric coordinates (x offset 2 per cell; the pyramid's
+                                       collapsed-cube coordinates mapped to its straight-sided shape),
+                                       q = x^2 + y z
 """
 import os
 import sys
@@ -138,6 +142,31 @@ def lagrange_order2():
     legacy(g, "lagrange_order2.vtk", False)
 
 
+def quadratic_cells():
+    g = vtk.vtkUnstructuredGrid()
+    pts = vtk.vtkPoints()
+    values = []
+    classes = (vtk.vtkQuadraticTetra, vtk.vtkQuadraticHexahedron, vtk.vtkQuadraticWedge, vtk.vtkQuadraticPyramid,
+               vtk.vtkTriQuadraticHexahedron, vtk.vtkBiQuadraticQuadraticWedge, vtk.vtkBiQuadraticQuadraticHexahedron)
+    for k, cls in enumerate(classes):
+        c = cls()
+        pc = c.GetParametricCoords()
+        ids = vtk.vtkIdList()
+        for i in range(c.GetNumberOfPoints()):
+            r, t, u = pc[3 * i], pc[3 * i + 1], pc[3 * i + 2]
+            if cls is vtk.vtkQuadraticPyramid:
+                # The pyramid's parametric space is a collapsed cube: the
+                # point at (r, s, t) lies at (r (1 - t), s (1 - t), t).
+                r, t = r * (1 - u), t * (1 - u)
+            x, y, z = r + 2.0 * k, t, u
+            ids.InsertNextId(pts.InsertNextPoint(x, y, z))
+            values.append(x * x + y * z)
+        g.SetPoints(pts)
+        g.InsertNextCell(c.GetCellType(), ids)
+    point_array(g, "q", values)
+    legacy(g, "quadratic_cells_vtk.vtk", False)
+
+
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     structured_grid()
@@ -145,4 +174,5 @@ if __name__ == "__main__":
     quadratic_hex()
     polyhedron()
     lagrange_order2()
+    quadratic_cells()
     print("wrote", sorted(os.listdir(OUT)), file=sys.stderr)

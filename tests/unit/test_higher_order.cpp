@@ -387,3 +387,27 @@ TEST(HigherOrderCells, Order2LagrangeCellsWrittenByVtkSubdivideAlongVtksOwnNodeO
     };
     EXPECT_LT(err(*m), 0.4 * err(*c));
 }
+
+TEST(HigherOrderCells, EveryQuadraticVtkCellSubdividesAlongVtksOwnNodeOrder) {
+    // scripts/make_vtk_cells_data.py: one cell of each of VTK 24, 25, 26,
+    // 27, 29, 32, 33, every node where VTK's GetParametricCoords puts it
+    // (cell k shifted by 2k in x), q = x^2 + y z. Against VTK's layout,
+    // not this file's: the sub-tets must tile each cell exactly, every face
+    // inside a cell must pair up, and derived nodes must hold q exactly.
+    const std::string path = test_data_path("vtk/written_by_vtk/quadratic_cells_vtk.vtk");
+    MeshLoadOptions sub;
+    sub.higher_order = HigherOrder::Subdivide;
+    auto m = load_with(parse_vtk_legacy, path, sub);
+    ASSERT_TRUE(m.ok()) << error_of(m);
+    // tet 1/6, hex 1, wedge 1/2, pyramid (apex over corner 0) 1/3, hex, wedge, hex.
+    EXPECT_NEAR(total_abs_volume(*m), 1.0 / 6 + 1 + 0.5 + 1.0 / 3 + 1 + 0.5 + 1, 1e-6);
+    const double tet = 1.5 + std::sqrt(3.0) / 2, hex = 6, wedge = 3 + std::sqrt(2.0),
+                 pyramid = 2 + std::sqrt(2.0);
+    EXPECT_NEAR(unpaired_face_area(*m), tet + hex + wedge + pyramid + hex + wedge + hex, 1e-5);
+    // Derived: 25 gets 7, 26 gets 3, 27 gets 1, 33 gets 3.
+    EXPECT_EQ(m->vertex_count(), 10u + 20 + 15 + 13 + 27 + 18 + 24 + 7 + 3 + 1 + 3);
+    for (std::size_t i = 127; i < m->vertex_count(); ++i) {
+        const glm::dvec3 p = m->positions[i];
+        EXPECT_NEAR(m->scalar()[i], p.x * p.x + p.y * p.z, 1e-5) << "derived vertex " << i;
+    }
+}
