@@ -14,16 +14,18 @@
 //                 "nodeTag value" rows. $ElementData is the same per element.
 //   anything else ($PhysicalNames, $Periodic, $Foo ... $EndFoo) is skipped.
 //
-// Volume elements: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, 11 tet10. Elements
-// of lower dimension (points, lines, triangles, quads of any order) are
-// boundary or physical-group tags and are skipped; any other 3D type is an
-// error. Node order: for the LINEAR hexahedron, prism and pyramid, gmsh's
-// reference elements list their corners exactly as VTK does (hex: bottom
-// face 0-1-2-3 then top 4-5-6-7; prism: triangle 0-1-2 then 3-4-5; pyramid:
-// base 0-1-2-3 then apex 4), so no permutation is needed; meshio's
-// gmsh<->VTK tables likewise permute only higher-order cells. The tet10
-// differs: gmsh's nodes 8 and 9 are the midpoints of edges 2-3 and 1-3,
-// VTK's are 1-3 and 2-3, so they are swapped on input.
+// Volume elements: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, and the
+// higher-order ones: 11 tet10, 12 hex27, 13 prism18, 14 pyramid14, 17 hex20,
+// 18 prism15, 19 pyramid13 (corners or subdivided, HigherOrder.hpp), and
+// for their corners only 29-31 tet20/35/56, 90-91 prism40/75, 92-93
+// hex64/125, 118-119 pyramid30/55 (gmsh lists every element's corners
+// first). Elements of lower dimension (points, lines, triangles, quads of
+// any order) are boundary or physical-group tags and are skipped; any
+// other 3D type is an error. Node order: for the LINEAR hexahedron, prism
+// and pyramid, gmsh's reference elements list their corners exactly as VTK
+// does (hex: bottom face 0-1-2-3 then top 4-5-6-7; prism: triangle 0-1-2
+// then 3-4-5; pyramid: base 0-1-2-3 then apex 4), so no permutation is
+// needed; the second-order nodes are permuted to VTK's order (kToVtk*).
 //
 // Only data with one component is used (vectors and tensors are skipped
 // without error, as the renderer needs a scalar). Several $NodeData

@@ -295,3 +295,39 @@ TEST(LoaderGmshErrors, ManyTinyDistinctFieldsCannotAllocateWithoutBound) {
     EXPECT_NE(e.find("too many distinct data fields"), std::string::npos) << e;
     EXPECT_NE(e.find("bad.msh:"), std::string::npos) << e;
 }
+
+TEST(LoaderGmsh, NonFiniteValuesInAnUnselectedFieldDoNotStopLoading) {
+    // Two node fields; "bad" has an Inf, "t" (selected) is clean.
+    const std::string data = "$NodeData\n1\n\"t\"\n1\n0.0\n3\n0\n1\n4\n1 1\n2 2\n3 3\n4 4\n$EndNodeData\n"
+                             "$NodeData\n1\n\"bad\"\n1\n0.0\n3\n0\n1\n4\n1 1\n2 inf\n3 3\n4 4\n$EndNodeData\n";
+    MeshLoadOptions opts;
+    opts.scalar = "t";
+    auto m = parse_gmsh("ok.msh", kHead + kNodes + kElements + data, opts);
+    ASSERT_TRUE(m.ok()) << error_of(m);
+    ASSERT_EQ(m->scalars.size(), 2u);
+    EXPECT_EQ(non_finite_count(m->scalars[1]), 1u);
+    opts.scalar = "bad";
+    EXPECT_NE(msh_error(kHead + kNodes + kElements + data, opts).find("bad.msh: the selected scalar 'bad' is not finite at vertex 1"),
+              std::string::npos);
+}
+
+TEST(LoaderGmsh, ThirdOrderTetKeepsItsCornersAndRefusesSubdivision) {
+    // tet20 (type 29): 4 corners first, then 16 more nodes (placed at the
+    // centroid here; corners mode never reads them).
+    std::string nodes = "$Nodes\n1 20 1 20\n3 1 0 20\n";
+    for (int i = 1; i <= 20; ++i) nodes += std::to_string(i) + "\n";
+    nodes += "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+    for (int i = 4; i < 20; ++i) nodes += "0.25 0.25 0.25\n";
+    nodes += "$EndNodes\n";
+    std::string elements = "$Elements\n1 1 1 1\n3 1 29 1\n1";
+    for (int i = 1; i <= 20; ++i) elements += " " + std::to_string(i);
+    elements += "\n$EndElements\n";
+    auto m = parse_gmsh("t.msh", kHead + nodes + elements);
+    ASSERT_TRUE(m.ok()) << error_of(m);
+    ASSERT_EQ(m->tet_count(), 1u);
+    EXPECT_EQ(m->tets[0], (Tet{0, 1, 2, 3}));
+    MeshLoadOptions sub;
+    sub.higher_order = HigherOrder::Subdivide;
+    const std::string e = msh_error(kHead + nodes + elements, sub);
+    EXPECT_NE(e.find("bad.msh:50: element block 0 has element type 29 of order 3 or more"), std::string::npos) << e;
+}
