@@ -194,6 +194,7 @@ TEST(HigherOrderCells, SubdividedQuadraticCellsMatchAQuadraticFieldFarBetterThan
         // Halving the cell size quarters a linear interpolant's error on a
         // quadratic; allow for the different tet shapes.
         EXPECT_LT(e_sub, 0.4 * e_corners) << "corners " << e_corners << ", subdivided " << e_sub;
+        std::printf("%-40s max |interpolant - q|: corners %.4f, subdivided %.4f\n", c.name, e_corners, e_sub);
     }
 }
 
