@@ -21,18 +21,19 @@ Result<TetMesh> load_for_info(const CommonArgs& a, std::string& label) {
     opts.q_file = extra_value(a, "--q");
     if (auto v = extra_value(a, "--q-variable"); !v.empty()) opts.q_variable = v;
     if (extra_value(a, "--split") == "six") opts.split = HexSplit::Six;
+    if (extra_value(a, "--higher-order") == "subdivide") opts.higher_order = HigherOrder::Subdivide;
     return load_mesh_file(p, opts);
 }
 }  // namespace
 
 int cmd_info(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {"--scalar", "--q", "--q-variable", "--split"}, {});
+    auto args = parse_args(argc, argv, 2, {"--scalar", "--q", "--q-variable", "--split", "--higher-order"}, {});
     if (!args) {
         std::fprintf(stderr, "ptvk info: %s\n", args.error().message.c_str());
         return 2;
     }
     if (args->positional.size() != 1) {
-        std::fprintf(stderr, "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split five|six]\n");
+        std::fprintf(stderr, "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split five|six] [--higher-order corners|subdivide]\n");
         return 2;
     }
     std::string label;
@@ -55,6 +56,14 @@ int cmd_info(int argc, char** argv) {
     std::printf("\n");
     std::printf("scalar range: [%g, %g] (%s)\n", range[0], range[1],
                 m.scalars.empty() ? "none" : m.scalars[m.active_scalar].name.c_str());
+    // Arrays that are not rendered may hold NaN or Inf; say which.
+    for (const auto& f : m.scalars)
+        if (const std::size_t bad = non_finite_count(f); bad > 0)
+            std::printf("non-finite:  %s: %zu of %zu values (as the selected scalar: an error, or mesh.non_finite \"drop\")\n", f.name.c_str(), bad,
+                        f.values.size());
+    if (m.dropped_non_finite_tets > 0)
+        std::printf("dropped:     %llu tets touching a non-finite selected scalar (mesh.non_finite \"drop\")\n",
+                    static_cast<unsigned long long>(m.dropped_non_finite_tets));
     std::printf("degenerate:  %zu (repeated vertex %zu, zero volume %zu)\n", d.total(), d.repeated_vertex, d.zero_volume);
     std::printf("orientation: %zu positive, %zu negative\n", d.positive, d.negative);
     const auto bytes = device_mesh_bytes(m);
