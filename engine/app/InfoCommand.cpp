@@ -8,12 +8,12 @@
 namespace ptvk::app {
 
 namespace {
-Result<TetMesh> load_for_info(const CommonArgs& a, std::string& label) {
+Result<TetMesh> load_for_info(const CommonArgs& a, std::string& label, MeshSourceInfo& info) {
     const std::filesystem::path p = a.positional[0];
     if (p.extension() == ".json") {
         PTVK_TRY(Scene scene, load_scene(p, scene_options(a)));
         label = scene.mesh.describe();
-        return load_scene_mesh(scene.mesh);
+        return load_scene_mesh(scene.mesh, &info);
     }
     label = p.string();
     MeshLoadOptions opts;
@@ -21,7 +21,18 @@ Result<TetMesh> load_for_info(const CommonArgs& a, std::string& label) {
     opts.q_file = extra_value(a, "--q");
     if (auto v = extra_value(a, "--q-variable"); !v.empty()) opts.q_variable = v;
     if (extra_value(a, "--split") == "six") opts.split = HexSplit::Six;
-    return load_mesh_file(p, opts);
+    return load_mesh_file(p, opts, &info);
+}
+
+// The lines for the files made of other files (pieces, blocks, time steps).
+void print_source_info(const MeshSourceInfo& info) {
+    if (info.pieces > 0) std::printf("pieces:      %zu\n", info.pieces);
+    if (info.blocks_read > 1 || info.blocks_skipped > 0) {
+        std::printf("blocks:      %zu read, %zu skipped (no volume)\n", info.blocks_read, info.blocks_skipped);
+        for (const auto& s : info.skipped) std::printf("  skipped %s\n", s.c_str());
+    }
+    if (!info.times.empty())
+        std::printf("time step:   %zu of %zu (time %g)\n", info.time_index, info.times.size(), info.times[info.time_index]);
 }
 }  // namespace
 
@@ -36,7 +47,8 @@ int cmd_info(int argc, char** argv) {
         return 2;
     }
     std::string label;
-    auto mesh = load_for_info(*args, label);
+    MeshSourceInfo info;
+    auto mesh = load_for_info(*args, label, info);
     if (!mesh) {
         std::fprintf(stderr, "ptvk info: %s\n", mesh.error().message.c_str());
         return 1;
@@ -48,6 +60,7 @@ int cmd_info(int argc, char** argv) {
     std::printf("mesh:        %s\n", label.c_str());
     std::printf("vertices:    %zu\n", m.vertex_count());
     std::printf("tets:        %zu\n", m.tet_count());
+    print_source_info(info);
     std::printf("bounds:      [%g, %g] x [%g, %g] x [%g, %g]\n", b.min.x, b.max.x, b.min.y, b.max.y, b.min.z, b.max.z);
     std::printf("scalars:    ");
     for (std::size_t i = 0; i < m.scalars.size(); ++i)

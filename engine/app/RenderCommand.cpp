@@ -8,12 +8,28 @@
 #include "scene/Camera.hpp"
 #include "scene/SceneContext.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
 namespace ptvk::app {
 
 namespace {
+
+// The time step frame f of n shows: the steps spread evenly from the first
+// (frame 0) to the last (frame n-1), rounded to the nearest.
+std::size_t time_series_step(std::uint32_t f, std::uint32_t n, std::size_t steps) {
+    if (n < 2 || steps < 2) return 0;
+    return static_cast<std::size_t>(std::llround(double(f) * double(steps - 1) / double(n - 1)));
+}
+
+std::filesystem::path series_frame_path(const std::filesystem::path& out, std::uint32_t f) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "_%04u", f);
+    std::filesystem::path p = out;
+    p.replace_filename(out.stem().string() + buf + out.extension().string());
+    return p;
+}
 
 Result<int> run_render(const CommonArgs& a) {
     PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
@@ -24,15 +40,25 @@ Result<int> run_render(const CommonArgs& a) {
     std::filesystem::path report = scene.output.report.empty() || !a.output.empty()
                                        ? std::filesystem::path(out).replace_extension(".report.json")
                                        : scene.output.report;
-    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
+    MeshSourceInfo source_info;
+    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh, &source_info));
     // A glTF context: opaque geometry, a camera, its animation (none are
     // loaded or built for a scene without one).
     PTVK_TRY(const SceneContext context, load_scene_context(scene));
     PTVK_TRY(auto device, vk::Device::create(device_options(a)));
     PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
     const double aspect = double(scene.image.width) / double(scene.image.height);
+    // A .pvd time series with no orbit and no animation: the frames step
+    // through the time steps (one per step unless --frames says otherwise).
+    const bool time_series = !source_info.times.empty() && scene.camera.orbit.frames == 0 && context.keyframes() == 0;
+    const std::size_t steps = source_info.times.size();
+    std::size_t loaded_step = source_info.time_index;
+    // The camera frames the first step loaded for the whole series, so it
+    // stays still while the data moves.
+    const Bounds view_bounds = mesh.bounds();
     // An animation gives one frame per keyframe unless --frames says otherwise.
-    const std::string default_frames = std::to_string(std::max(1u, context.keyframes()));
+    const std::string default_frames =
+        time_series ? std::to_string(steps) : std::to_string(std::max(1u, context.keyframes()));
     const auto frames_arg = parse_int(extra_value(a, "--frames", default_frames));
     if (!frames_arg || *frames_arg < 1 || *frames_arg > 100000)
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
@@ -41,11 +67,29 @@ Result<int> run_render(const CommonArgs& a) {
     FrameStats last;
     double baseline_sum = 0, draw_sum = 0;
     for (std::uint32_t f = 0; f < frames; ++f) {
-        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), mesh.bounds(),
-                                            context.depth_bounds(mesh.bounds()), renderer->origin(), aspect, f);
-        renderer->set_moving(frames > 1 && f + 1 < frames);
+        if (time_series && frames > 1) {
+            const std::size_t step = time_series_step(f, frames, steps);
+            if (step != loaded_step) {
+                MeshSource src = scene.mesh;
+                src.options.time_step = static_cast<std::uint32_t>(step);
+                src.options.time.reset();
+                PTVK_TRY(mesh, load_scene_mesh(src));
+                renderer.reset();
+                PTVK_TRY(renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
+                loaded_step = step;
+            }
+        }
+        const Bounds bounds = time_series ? view_bounds : mesh.bounds();
+        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), bounds,
+                                            context.depth_bounds(bounds), renderer->origin(), aspect, f);
+        // Every step of a series is a picture of its own: no moving-camera shortcuts.
+        renderer->set_moving(!time_series && frames > 1 && f + 1 < frames);
         PTVK_TRY(last, renderer->render(cam));
         auto fj = frame_json(last, mesh.tet_count());
+        if (time_series) {
+            fj["time_step"] = loaded_step;
+            fj["time"] = source_info.times[loaded_step];
+        }
         const glm::dvec3 eye = cam.eye + renderer->origin(), at = cam.target + renderer->origin();
         fj["camera"] = {{"eye", {eye.x, eye.y, eye.z}}, {"target", {at.x, at.y, at.z}}};
         if (scene.render.raster_baseline) {
@@ -58,6 +102,14 @@ Result<int> run_render(const CommonArgs& a) {
                 draw_sum += last.draw_submit_ms;
             }
             PTVK_TRY(last, renderer->render(cam));
+        }
+        if (time_series && frames > 1) {
+            // One image per frame beside `out`: out_0000.png, out_0001.png, ...
+            const std::filesystem::path frame_out = series_frame_path(out, f);
+            PTVK_TRY(std::vector<float> px, renderer->read_image());
+            PTVK_CHECK_OK(write_image(frame_out, RgbaImage{scene.image.width, scene.image.height, std::move(px)},
+                                      scene.image.background));
+            fj["image"] = frame_out.string();
         }
         frames_json.push_back(fj);
     }

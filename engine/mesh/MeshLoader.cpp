@@ -15,7 +15,7 @@ std::string lower_ext(const std::filesystem::path& p) {
 }
 }  // namespace
 
-Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts) {
+Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts, MeshSourceInfo* info) {
     const std::string name = path.string();
     const std::string ext = lower_ext(path);
     PTVK_TRY(std::string data, read_file_bytes(path));
@@ -23,6 +23,13 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
     if (ext == ".inp") return parse_ucd(name, data, opts);
     if (ext == ".vtk") return parse_vtk_legacy(name, data, opts);
     if (ext == ".vtu") return parse_vtu(name, data, opts);
+    if (ext == ".vts") return parse_vts(name, data, opts);
+    if (ext == ".vtr") return parse_vtr(name, data, opts);
+    if (ext == ".vti") return parse_vti(name, data, opts);
+    if (ext == ".pvtu" || ext == ".pvts" || ext == ".pvtr" || ext == ".pvti")
+        return parse_vtk_parallel(name, data, opts, info);
+    if (ext == ".vtm") return parse_vtm(name, data, opts, info);
+    if (ext == ".pvd") return parse_pvd(name, data, opts, info);
     if (ext == ".msh") return parse_gmsh(name, data, opts);
     if (ext == ".fld") return parse_avs_field(name, data, opts);
     if (ext == ".raw") return parse_raw_volume(name, data, opts);
@@ -34,7 +41,8 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
         return parse_plot3d(name, data, opts.q_file.string(), q, opts);
     }
     return Error::in_file(name, "unknown mesh format '" + ext +
-                                    "' (expected .off .inp .vtk .vtu .msh .fld .raw, or PLOT3D .xyz/.bin/.x/.p3d)");
+                                    "' (expected .off .inp .vtk .vtu .vts .vtr .vti .pvtu .pvts .pvtr .pvti .vtm .pvd .msh .fld "
+                                    ".raw, or PLOT3D .xyz/.bin/.x/.p3d)");
 }
 
 }  // namespace ptvk

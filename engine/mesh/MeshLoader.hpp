@@ -10,8 +10,10 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ptvk {
 
@@ -35,17 +37,56 @@ struct MeshLoadOptions {
     std::uint64_t raw_header_bytes = 0;
     // Quadratic tets: false keeps the corners, true subdivides into 8.
     bool subdivide_quadratic = false;
+    // .vtm: the blocks to read (empty = every block). A name selects every
+    // dataset with that name or inside a block of that name; an index the
+    // dataset's position among all datasets of the file, in document
+    // order, from 0.
+    struct BlockSelector {
+        std::string name;
+        std::int64_t index = -1;  // used when name is empty
+    };
+    std::vector<BlockSelector> blocks;
+    // .pvd: the time step, by index in increasing time (default the first)
+    // or by its time value; at most one of the two.
+    std::optional<std::uint32_t> time_step;
+    std::optional<double> time;
 };
 
-// Picks the format from the extension (.off .inp .vtk .vtu .msh .xyz/.bin
-// with a q file, .raw, .fld) and loads it.
-Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts = {});
+// What a loaded file was made of, beyond the mesh (for `ptvk info` and the
+// time-series render): zeros for the single-file formats.
+struct MeshSourceInfo {
+    std::size_t pieces = 0;          // .pvtu .pvts .pvtr .pvti: piece files read
+    std::size_t blocks_read = 0;     // .vtm (and .pvd parts): volume datasets merged
+    std::size_t blocks_skipped = 0;  // datasets that hold no volume (polydata, 2D), not fatal
+    std::vector<std::string> skipped;  // "file: why" for each skipped dataset
+    std::vector<double> times;         // .pvd: every time step, increasing
+    std::size_t time_index = 0;        // .pvd: the step loaded
+};
+
+// Picks the format from the extension (.off .inp .vtk .vtu .vts .vtr .vti
+// .pvtu .pvts .pvtr .pvti .vtm .pvd .msh .xyz/.bin with a q file, .raw,
+// .fld) and loads it. `info`, if given, receives what the file was made of.
+Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts = {},
+                               MeshSourceInfo* info = nullptr);
 
 // In-memory parsers. `name` is what error messages print.
 Result<TetMesh> parse_off(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 Result<TetMesh> parse_ucd(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 Result<TetMesh> parse_vtk_legacy(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 Result<TetMesh> parse_vtu(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+// VTK XML structured datasets: curvilinear, rectilinear and image grids.
+Result<TetMesh> parse_vts(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+Result<TetMesh> parse_vtr(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+Result<TetMesh> parse_vti(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+// The VTK XML files that name other files: parallel headers (.pvtu .pvts
+// .pvtr .pvti: every piece), multiblock (.vtm) and time series (.pvd).
+// `name` is the header's path; the files it names are read relative to it.
+Result<TetMesh> parse_vtk_parallel(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {},
+                                   MeshSourceInfo* info = nullptr);
+Result<TetMesh> parse_vtm(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {},
+                          MeshSourceInfo* info = nullptr);
+Result<TetMesh> parse_pvd(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {},
+                          MeshSourceInfo* info = nullptr);
 Result<TetMesh> parse_gmsh(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 // PLOT3D: q may be empty; the coordinates "x", "y", "z" are always offered
 // as point scalars, so a grid without a solution still renders.

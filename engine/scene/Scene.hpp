@@ -153,6 +153,6 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
                           const SceneLoadOptions& opts = {});
 
 // Loads or generates the scene's mesh, with the scalar selected.
-Result<TetMesh> load_scene_mesh(const MeshSource& source);
+Result<TetMesh> load_scene_mesh(const MeshSource& source, MeshSourceInfo* info = nullptr);
 
 }  // namespace ptvk

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdlib>
 #include <set>
 
@@ -150,6 +151,52 @@ struct Ctx {
     }
 };
 
+std::string lower_extension(const std::filesystem::path& p) {
+    std::string e = p.extension().string();
+    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+// mesh.blocks (.vtm: names and indices) and mesh.time_step / mesh.time
+// (.pvd), each valid only for its format.
+Result<void> read_collection_keys(ObjectReader& r, MeshSource& m) {
+    const std::string ext = lower_extension(m.file);
+    if (r.has("blocks")) {
+        const json& b = r.at("blocks");
+        if (ext != ".vtm") return r.err("$.mesh.blocks", "applies only to multiblock .vtm files, not '" + ext + "'");
+        if (!b.is_array() || b.empty() || b.size() > 4096)
+            return r.err("$.mesh.blocks", "must be a non-empty array of block names and indices");
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const std::string path = "$.mesh.blocks[" + std::to_string(i) + "]";
+            MeshLoadOptions::BlockSelector sel;
+            if (b[i].is_string() && !b[i].get<std::string>().empty()) {
+                sel.name = b[i].get<std::string>();
+            } else if (b[i].is_number_integer() && b[i].get<std::int64_t>() >= 0 && b[i].get<std::int64_t>() < (1 << 30)) {
+                sel.index = b[i].get<std::int64_t>();
+            } else {
+                return r.err(path, "must be a block name (a non-empty string) or an index (an integer >= 0), got " +
+                                       b[i].dump());
+            }
+            m.options.blocks.push_back(sel);
+        }
+    }
+    if ((r.has("time_step") || r.has("time")) && ext != ".pvd")
+        return r.err(r.has("time") ? "$.mesh.time" : "$.mesh.time_step",
+                     "applies only to .pvd time series, not '" + ext + "'");
+    if (r.has("time_step") && r.has("time")) return r.err("$.mesh", "give 'time_step' or 'time', not both");
+    if (r.has("time_step")) {
+        std::uint32_t step = 0;
+        PTVK_CHECK_OK(r.uint("time_step", step, 0, 1u << 24));
+        m.options.time_step = step;
+    }
+    if (r.has("time")) {
+        double t = 0;
+        PTVK_CHECK_OK(r.number("time", t));
+        m.options.time = t;
+    }
+    return success();
+}
+
 Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
     ObjectReader r(j, "$.mesh", ctx.file);
     PTVK_CHECK_OK(r.check_object());
@@ -182,6 +229,7 @@ Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
         PTVK_TRY(m.file, ctx.resolve(file, "$.mesh.file"));
         PTVK_CHECK_OK(r.choice("split", split, {"five", "six"}));
         m.options.split = split == "five" ? HexSplit::Five : HexSplit::Six;
+        PTVK_CHECK_OK(read_collection_keys(r, m));
     }
     PTVK_CHECK_OK(r.string("scalar", m.options.scalar));
     if (r.has("q_file")) {
@@ -471,13 +519,13 @@ std::string MeshSource::describe() const {
     return file.string();
 }
 
-Result<TetMesh> load_scene_mesh(const MeshSource& source) {
+Result<TetMesh> load_scene_mesh(const MeshSource& source, MeshSourceInfo* info) {
     if (source.generator) {
         TetMesh m = generate_grid(*source.generator);
         if (!source.options.scalar.empty()) PTVK_CHECK_OK(m.select_scalar(source.options.scalar));
         return m;
     }
-    return load_mesh_file(source.file, source.options);
+    return load_mesh_file(source.file, source.options, info);
 }
 
 }  // namespace ptvk
