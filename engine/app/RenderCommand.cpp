@@ -64,6 +64,7 @@ Result<int> run_render(const CommonArgs& a) {
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
     const auto frames = static_cast<std::uint32_t>(*frames_arg);
     nlohmann::json frames_json = nlohmann::json::array();
+    std::vector<float> series_pixels;
     FrameStats last;
     double baseline_sum = 0, draw_sum = 0;
     for (std::uint32_t f = 0; f < frames; ++f) {
@@ -106,14 +107,18 @@ Result<int> run_render(const CommonArgs& a) {
         if (time_series && frames > 1) {
             // One image per frame beside `out`: out_0000.png, out_0001.png, ...
             const std::filesystem::path frame_out = series_frame_path(out, f);
-            PTVK_TRY(std::vector<float> px, renderer->read_image());
-            PTVK_CHECK_OK(write_image(frame_out, RgbaImage{scene.image.width, scene.image.height, std::move(px)},
+            PTVK_TRY(series_pixels, renderer->read_image());
+            PTVK_CHECK_OK(write_image(frame_out, RgbaImage{scene.image.width, scene.image.height, series_pixels},
                                       scene.image.background));
             fj["image"] = frame_out.string();
         }
         frames_json.push_back(fj);
     }
-    PTVK_TRY(std::vector<float> pixels, renderer->read_image());
+    // read_image consumes the frame, so a series keeps its last one.
+    std::vector<float> pixels = std::move(series_pixels);
+    if (pixels.empty()) {
+        PTVK_TRY(pixels, renderer->read_image());
+    }
     RgbaImage img{scene.image.width, scene.image.height, std::move(pixels)};
     PTVK_CHECK_OK(write_image(out, img, scene.image.background));
 

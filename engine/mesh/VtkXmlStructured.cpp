@@ -70,6 +70,10 @@ Result<Extent> read_extent(const VtkXmlFile& f, const XmlNode& n, std::string_vi
         e.lo[a] = *lo;
         e.hi[a] = *hi;
     }
+    // Each axis is below 2^31 points, so the product of two cannot overflow.
+    const auto d = e.dims();
+    if (std::uint64_t(d[0]) * d[1] > (std::uint64_t(1) << 40) / d[2])
+        return f.err(n, std::string(key) + " " + xml_quote(*v) + " has more than 2^40 points");
     return e;
 }
 
