@@ -72,7 +72,7 @@ Result<int> run_render(const CommonArgs& a) {
             const std::size_t step = time_series_step(f, frames, steps);
             if (step != loaded_step) {
                 MeshSource src = scene.mesh;
-                src.options.time_step = static_cast<std::uint32_t>(step);
+                src.options.time_step = static_cast<std::int64_t>(step);
                 src.options.time.reset();
                 PTVK_TRY(mesh, load_scene_mesh(src));
                 renderer.reset();

@@ -46,9 +46,10 @@ struct MeshLoadOptions {
         std::int64_t index = -1;  // used when name is empty
     };
     std::vector<BlockSelector> blocks;
-    // .pvd: the time step, by index in increasing time (default the first)
-    // or by its time value; at most one of the two.
-    std::optional<std::uint32_t> time_step;
+    // Time series (.pvd; Exodus II shares the field): the 0-based time step,
+    // in increasing time; -1 takes the format's default (.pvd the first).
+    std::int64_t time_step = -1;
+    // .pvd: the time step by its time value instead (not with time_step).
     std::optional<double> time;
 };
 

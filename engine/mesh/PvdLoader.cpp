@@ -8,7 +8,7 @@
 // The distinct timestep values, in increasing order, are the time steps;
 // the DataSets of one step (its parts) are merged like the blocks of a
 // .vtm (VtkXmlCollection), parts with no volume skipped and counted.
-// opts.time_step picks a step by index (default 0), opts.time by its value
+// opts.time_step picks a step by index (-1: the first), opts.time by its value
 // (within 1e-9 relative); a value that is not a step is an error listing
 // the steps. `ptvk render --frames` steps through them (README).
 #include "core/TextReader.hpp"
@@ -41,7 +41,7 @@ std::string list_times(const std::vector<double>& times) {
 }
 
 Result<std::size_t> pick_step(const std::string& name, const std::vector<double>& times, const MeshLoadOptions& opts) {
-    if (opts.time_step && opts.time)
+    if (opts.time_step >= 0 && opts.time)
         return Error::in_file(name, "give a time step or a time, not both");
     if (opts.time) {
         for (std::size_t i = 0; i < times.size(); ++i)
@@ -50,7 +50,7 @@ Result<std::size_t> pick_step(const std::string& name, const std::vector<double>
         std::snprintf(buf, sizeof buf, "%.9g", *opts.time);
         return Error::in_file(name, std::string("no time step at time ") + buf + " (the steps are " + list_times(times) + ")");
     }
-    const std::size_t i = opts.time_step.value_or(0);
+    const std::size_t i = opts.time_step < 0 ? 0 : static_cast<std::size_t>(opts.time_step);
     if (i >= times.size())
         return Error::in_file(name, "time step " + std::to_string(i) + " does not exist: there are " +
                                         std::to_string(times.size()) + " (" + list_times(times) + ")");

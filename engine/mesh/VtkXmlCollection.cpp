@@ -24,7 +24,7 @@ MeshLoadOptions member_options(const MeshLoadOptions& opts) {
     MeshLoadOptions m = opts;
     m.scalar.clear();
     m.blocks.clear();
-    m.time_step.reset();
+    m.time_step = -1;
     m.time.reset();
     return m;
 }

@@ -180,13 +180,16 @@ Result<void> read_collection_keys(ObjectReader& r, MeshSource& m) {
             m.options.blocks.push_back(sel);
         }
     }
-    if ((r.has("time_step") || r.has("time")) && ext != ".pvd")
-        return r.err(r.has("time") ? "$.mesh.time" : "$.mesh.time_step",
-                     "applies only to .pvd time series, not '" + ext + "'");
+    // Exodus II files have time steps too (by index only).
+    const bool exodus = ext == ".exo" || ext == ".e" || ext == ".ex2";
+    if (r.has("time_step") && ext != ".pvd" && !exodus)
+        return r.err("$.mesh.time_step", "applies only to .pvd time series and Exodus files, not '" + ext + "'");
+    if (r.has("time") && ext != ".pvd")
+        return r.err("$.mesh.time", "applies only to .pvd time series, not '" + ext + "'");
     if (r.has("time_step") && r.has("time")) return r.err("$.mesh", "give 'time_step' or 'time', not both");
     if (r.has("time_step")) {
         std::uint32_t step = 0;
-        PTVK_CHECK_OK(r.uint("time_step", step, 0, 1u << 24));
+        PTVK_CHECK_OK(r.uint("time_step", step, 0, 1u << 30));
         m.options.time_step = step;
     }
     if (r.has("time")) {

@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream(header, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
     ptvk::MeshLoadOptions opts;
     if (size % 3 == 1) opts.blocks.push_back({"", static_cast<std::int64_t>(size % 5)});
-    if (size % 3 == 2) opts.time_step = static_cast<std::uint32_t>(size % 4);
+    if (size % 3 == 2) opts.time_step = static_cast<std::int64_t>(size % 4);
     ptvk::MeshSourceInfo info;
     ptvk::Result<ptvk::TetMesh> r = kind == "Coll"   ? ptvk::parse_pvd(header.string(), text, opts, &info)
                                     : kind == "vtkM" ? ptvk::parse_vtm(header.string(), text, opts, &info)

@@ -246,7 +246,7 @@ TEST(VtkXmlTimeSeries, StepsAreSortedAndSelectedByIndexOrTime) {
     auto load = [&](std::optional<std::uint32_t> step, std::optional<double> time, MeshSourceInfo* info = nullptr) {
         MeshLoadOptions o;
         o.scalar = "s";
-        o.time_step = step;
+        o.time_step = step ? std::int64_t(*step) : -1;
         o.time = time;
         return load_mesh_file(vtkxml("series.pvd"), o, info);
     };
@@ -316,12 +316,12 @@ TEST(VtkXmlScene, BlocksTimeStepAndTimeAreStrictKeys) {
     EXPECT_HAS(bad(R"({ "file": "vts_ascii.vts", "blocks": ["solid"] })"), "$.mesh.blocks: applies only to multiblock .vtm files, not '.vts'");
     auto t = scene_with_mesh(R"({ "file": "series.pvd", "time_step": 2 })");
     ASSERT_TRUE(t.ok()) << t.error().message;
-    EXPECT_EQ(t->mesh.options.time_step, 2u);
+    EXPECT_EQ(t->mesh.options.time_step, 2);
     auto tv = scene_with_mesh(R"({ "file": "series.pvd", "time": 0.5 })");
     ASSERT_TRUE(tv.ok()) << tv.error().message;
     EXPECT_EQ(tv->mesh.options.time, 0.5);
     EXPECT_HAS(bad(R"({ "file": "series.pvd", "time_step": -1 })"), "$.mesh.time_step: must be an integer");
     EXPECT_HAS(bad(R"({ "file": "series.pvd", "time": "late" })"), "$.mesh.time: must be a number");
     EXPECT_HAS(bad(R"({ "file": "series.pvd", "time": 1, "time_step": 1 })"), "$.mesh: give 'time_step' or 'time', not both");
-    EXPECT_HAS(bad(R"({ "file": "blocks.vtm", "time_step": 1 })"), "$.mesh.time_step: applies only to .pvd time series, not '.vtm'");
+    EXPECT_HAS(bad(R"({ "file": "blocks.vtm", "time_step": 1 })"), "$.mesh.time_step: applies only to .pvd time series and Exodus files, not '.vtm'");
 }
