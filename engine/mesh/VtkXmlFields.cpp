@@ -41,7 +41,7 @@ Result<void> VtkXmlFieldSet::read(VtkXmlFile& file, const XmlNode& section, bool
 
 void VtkXmlFieldSet::finish(std::size_t npieces,
                             const std::function<std::vector<double>(const std::vector<double>&)>& cell_to_tets,
-                            VtkXmlDataset& ds) {
+                            VtkXmlDataset& ds, const std::function<void(std::vector<double>&)>& extend_points) {
     vtk::ScalarNamer namer;
     for (auto& f : fields_) {
         if (f.pieces != npieces) continue;  // an array missing from some piece
@@ -50,6 +50,7 @@ void VtkXmlFieldSet::finish(std::size_t npieces,
             std::vector<double> at_points = cell_to_point(ds.mesh, cell_to_tets(f.values));
             ds.mesh.scalars.push_back({namer.unique(f.scalar_name), std::move(at_points)});
         } else {
+            if (extend_points) extend_points(f.values);
             ds.mesh.scalars.push_back({namer.unique(f.scalar_name), std::move(f.values)});
         }
     }

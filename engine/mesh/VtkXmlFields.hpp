@@ -44,9 +44,11 @@ public:
 
     // Adds the arrays present in all `npieces` pieces to `ds` as point
     // scalars. `cell_to_tets` maps one value per cell (all pieces, in
-    // order) to one per tet of ds.mesh.
+    // order) to one per tet of ds.mesh. `extend_points`, if set, is given
+    // every point array first (for a reader whose cell splits add vertices
+    // that need values too).
     void finish(std::size_t npieces, const std::function<std::vector<double>(const std::vector<double>&)>& cell_to_tets,
-                VtkXmlDataset& ds);
+                VtkXmlDataset& ds, const std::function<void(std::vector<double>&)>& extend_points = {});
 
 private:
     struct Pending {
