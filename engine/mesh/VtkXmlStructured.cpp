@@ -100,6 +100,34 @@ Result<std::vector<double>> read_real_list(const VtkXmlFile& f, const XmlNode& n
 
 namespace {
 
+// Splits the piece's cells into tets appended to `out` (indices from
+// `base`). The 5-tet split alternates with the parity of i+j+k; a piece
+// whose extent starts at an odd i+j+k would restart the pattern, so it is
+// split as the cells i >= 1 of a grid one point wider in x with the first
+// column blanked, whose parity is shifted by one: every piece then takes
+// its cells' diagonals from the WHOLE extent's pattern and two pieces agree
+// on the face they share.
+void split_piece(const Extent& ext, HexSplit split, std::uint32_t base, std::vector<Tet>& out) {
+    const auto d = ext.dims();
+    const std::size_t first = out.size();
+    const bool shifted = split == HexSplit::Five && ((ext.lo[0] + ext.lo[1] + ext.lo[2]) & 1) != 0;
+    if (!shifted) {
+        split_structured(d, split, nullptr, out);
+        for (std::size_t t = first; t < out.size(); ++t)
+            for (auto& v : out[t]) v += base;
+        return;
+    }
+    const std::array<std::uint32_t, 3> wide{d[0] + 1, d[1], d[2]};
+    std::vector<std::uint8_t> keep(std::size_t(wide[0]) * wide[1] * wide[2], 1);
+    for (std::size_t r = 0; r < keep.size(); r += wide[0]) keep[r] = 0;
+    split_structured(wide, split, &keep, out);
+    for (std::size_t t = first; t < out.size(); ++t)
+        for (auto& v : out[t]) {
+            const std::uint32_t i = v % wide[0], row = v / wide[0];  // row = j + d1 k
+            v = base + (i - 1) + d[0] * row;
+        }
+}
+
 class StructuredReader {
 public:
     StructuredReader(VtkXmlFile& f, const MeshLoadOptions& opts, const StructuredGeometry& g)
@@ -139,12 +167,8 @@ Result<void> StructuredReader::read_piece(const XmlNode& grid, const XmlNode& pi
     PTVK_CHECK_OK(geometry_(f_, grid, piece, ext, ds_.mesh.positions));
     if (ds_.mesh.positions.size() != base + np)
         return f_.err(piece, "internal: the geometry of Extent '" + ext.text() + "' has the wrong point count");
-    const auto d = ext.dims();
     const std::size_t first = ds_.mesh.tets.size();
-    split_structured(d, opts_.split, nullptr, ds_.mesh.tets);
-    const auto b32 = static_cast<std::uint32_t>(base);
-    for (std::size_t t = first; t < ds_.mesh.tets.size(); ++t)
-        for (auto& v : ds_.mesh.tets[t]) v += b32;
+    split_piece(ext, opts_.split, static_cast<std::uint32_t>(base), ds_.mesh.tets);
     const std::uint64_t per_cell = ds_.mesh.tets.size() > first ? (ds_.mesh.tets.size() - first) / nc : 0;
     if (per_cell == 0 && flat_.empty()) flat_ = ext.text();
     for (std::uint64_t c = 0; c < nc; ++c) cell_first_tet_.push_back(first + c * per_cell);

@@ -6,7 +6,8 @@
 // prod max(d-1, 1) cells, with <PointData> and <CellData>. Only the
 // geometry differs, so each reader supplies a StructuredGeometry that
 // appends the piece's points. Cells are split into tets as PLOT3D and raw
-// volumes are (split_structured: opts.split five or six per hexahedron);
+// volumes are (split_structured: opts.split five or six per hexahedron,
+// the 5-tet parity taken from the whole extent, so pieces agree);
 // cell data moves to the points as in the .vtu reader. Private to
 // engine/mesh.
 #pragma once

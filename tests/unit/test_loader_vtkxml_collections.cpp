@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 using namespace ptvk;
@@ -324,4 +325,27 @@ TEST(VtkXmlScene, BlocksTimeStepAndTimeAreStrictKeys) {
     EXPECT_HAS(bad(R"({ "file": "series.pvd", "time": "late" })"), "$.mesh.time: must be a number");
     EXPECT_HAS(bad(R"({ "file": "series.pvd", "time": 1, "time_step": 1 })"), "$.mesh: give 'time_step' or 'time', not both");
     EXPECT_HAS(bad(R"({ "file": "blocks.vtm", "time_step": 1 })"), "$.mesh.time_step: applies only to .pvd time series and Exodus files, not '.vtm'");
+}
+
+TEST(VtkXmlParallel, StructuredPiecesSplitExactlyAsTheSerialGrid) {
+    // The second piece of each file starts at an odd i+j+k (x from 1, or y
+    // from 1): with the 5-tet parity taken from the whole extent, the
+    // pieces' tets are the serial grid's tets, corner for corner.
+    auto corners = [](const TetMesh& m) {
+        std::vector<std::array<std::array<double, 3>, 4>> out;
+        for (const auto& t : m.tets) {
+            std::array<std::array<double, 3>, 4> c;
+            for (int k = 0; k < 4; ++k) c[k] = {m.positions[t[k]].x, m.positions[t[k]].y, m.positions[t[k]].z};
+            std::sort(c.begin(), c.end());
+            out.push_back(c);
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    for (const std::string ext : {"vts", "vtr", "vti"}) {
+        auto pieces = load_mesh_file(vtkxml("p" + ext + "/grid.p" + ext));
+        auto serial = load_mesh_file(vtkxml(ext + "_ascii." + ext));
+        ASSERT_TRUE(pieces.ok() && serial.ok()) << error_of(pieces) << error_of(serial);
+        EXPECT_EQ(corners(*pieces), corners(*serial)) << ext;
+    }
 }
