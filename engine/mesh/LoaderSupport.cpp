@@ -92,10 +92,5 @@ Result<void> finish_loaded_mesh(TetMesh& mesh, const std::string& name, const Me
     return mesh.validate(name);
 }
 
-Result<void> select_scalar_and_validate(TetMesh& mesh, const std::string& name, const std::string& scalar) {
-    MeshLoadOptions opts;
-    opts.scalar = scalar;
-    return finish_loaded_mesh(mesh, name, opts);
-}
 
 }  // namespace ptvk

@@ -74,7 +74,5 @@ std::string unique_name(const TetMesh& mesh, std::string base);
 // any), apply the non-finite policy to it (MeshLoadOptions::non_finite),
 // then validate; errors name the file.
 Result<void> finish_loaded_mesh(TetMesh& mesh, const std::string& name, const MeshLoadOptions& opts);
-// The same with only a scalar name (the default non-finite policy).
-Result<void> select_scalar_and_validate(TetMesh& mesh, const std::string& name, const std::string& scalar);
 
 }  // namespace ptvk

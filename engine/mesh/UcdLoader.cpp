@@ -217,7 +217,7 @@ Result<TetMesh> parse_ucd(const std::string& name, std::string_view data, const 
     }
     // Model data (nmodel_data) is not used by the renderer.
 
-    PTVK_CHECK_OK(select_scalar_and_validate(mesh, name, opts.scalar));
+    PTVK_CHECK_OK(finish_loaded_mesh(mesh, name, opts));
     return mesh;
 }
 

@@ -574,7 +574,18 @@ TEST(VtuLoader, NonFiniteAndOutOfRangeValues) {
                                      {"Cells", "UInt8", "types", 1, {10}},
                                      {"PointData", "Float64", "s", 1, {1, 2, std::nan(""), 4}}},
                                     4, 1, {.enc = Enc::AppendedRaw}));
-    EXPECT_HAS(error_of(scal), "DataArray 's' value 2 is not finite");
+    // A NaN in the selected scalar names the array and the first vertex.
+    EXPECT_HAS(error_of(scal), "mem.vtu: the selected scalar 's' is not finite at vertex 2");
+    // In an array that is not selected it does not stop loading.
+    const std::vector<ArraySpec> two = {{"Points", "Float32", "Points", 3, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}},
+                                       {"Cells", "Int32", "connectivity", 1, {0, 1, 2, 3}},
+                                       {"Cells", "Int32", "offsets", 1, {4}},
+                                       {"Cells", "UInt8", "types", 1, {10}},
+                                       {"PointData", "Float64", "good", 1, {1, 2, 3, 4}},
+                                       {"PointData", "Float64", "s", 1, {1, 2, std::nan(""), 4}}};
+    auto other = load_text(write_vtu(two, 4, 1, {.enc = Enc::AppendedRaw}));
+    ASSERT_TRUE(other.ok()) << error_of(other);
+    EXPECT_EQ(other->scalars[other->active_scalar].name, "good");
 }
 
 TEST(VtuLoader, CountsLargerThanTheDataAreRejected) {
