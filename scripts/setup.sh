@@ -10,7 +10,7 @@ PACKAGES=(
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools glslc
   libglfw3-dev libglm-dev libtinygltf-dev libopenexr-dev libimath-dev
-  nlohmann-json3-dev libstb-dev zlib1g-dev libgtest-dev
+  nlohmann-json3-dev libstb-dev zlib1g-dev libnetcdf-dev libgtest-dev
   xvfb xauth cmake ninja-build g++ pkg-config
   clang libclang-rt-14-dev
   python3-matplotlib python3-numpy imagemagick

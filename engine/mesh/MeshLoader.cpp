@@ -26,6 +26,7 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
     if (ext == ".msh") return parse_gmsh(name, data, opts);
     if (ext == ".fld") return parse_avs_field(name, data, opts);
     if (ext == ".raw") return parse_raw_volume(name, data, opts);
+    if (ext == ".exo" || ext == ".e" || ext == ".ex2") return parse_exodus(name, data, opts);
     if (ext == ".xyz" || ext == ".bin" || ext == ".x" || ext == ".p3d") {
         std::string q;
         if (!opts.q_file.empty()) {
@@ -34,7 +35,7 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
         return parse_plot3d(name, data, opts.q_file.string(), q, opts);
     }
     return Error::in_file(name, "unknown mesh format '" + ext +
-                                    "' (expected .off .inp .vtk .vtu .msh .fld .raw, or PLOT3D .xyz/.bin/.x/.p3d)");
+                                    "' (expected .off .inp .vtk .vtu .msh .fld .raw .exo .e .ex2, or PLOT3D .xyz/.bin/.x/.p3d)");
 }
 
 }  // namespace ptvk

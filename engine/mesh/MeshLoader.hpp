@@ -35,10 +35,13 @@ struct MeshLoadOptions {
     std::uint64_t raw_header_bytes = 0;
     // Quadratic tets: false keeps the corners, true subdivides into 8.
     bool subdivide_quadratic = false;
+    // Exodus II: the 0-based time step whose variables become scalars;
+    // -1 takes the last one.
+    std::int64_t time_step = -1;
 };
 
 // Picks the format from the extension (.off .inp .vtk .vtu .msh .xyz/.bin
-// with a q file, .raw, .fld) and loads it.
+// with a q file, .raw, .fld, .exo/.e/.ex2) and loads it.
 Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts = {});
 
 // In-memory parsers. `name` is what error messages print.
@@ -53,6 +56,9 @@ Result<TetMesh> parse_plot3d(const std::string& xyz_name, std::string_view xyz, 
                              std::string_view q, const MeshLoadOptions& opts = {});
 Result<TetMesh> parse_raw_volume(const std::string& name, std::string_view data, const MeshLoadOptions& opts);
 Result<TetMesh> parse_avs_field(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+// Exodus II (netCDF classic, 64-bit offset, CDF-5 or netCDF-4); read_exodus
+// in ExodusLoader.hpp also reports the skipped blocks and the time step.
+Result<TetMesh> parse_exodus(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 
 // A structured volume of scalars (x fastest) with spacing, as tets.
 TetMesh volume_to_tets(std::array<std::uint32_t, 3> dims, std::array<double, 3> spacing,

@@ -115,8 +115,15 @@ Result<std::vector<DataField>> read_data_block(TextReader& r, std::uint64_t coun
 }  // namespace
 
 Result<TetMesh> parse_ucd(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    // Binary UCD starts with the byte 7 (AVS "UCD binary" magic).
-    if (!data.empty() && data[0] == 7) return Error::in_file(name, "binary AVS UCD is not supported (ASCII only)");
+    // Binary UCD starts with the byte 7. AVS documents only the ASCII
+    // layout (AVS/Express "Read UCD" help); the binary one is known only
+    // from other readers' code, with no published description or sample
+    // file to test against, so it is refused with what the file looked like.
+    if (!data.empty() && data[0] == 7)
+        return Error::in_file(name, "is a binary AVS UCD file (" + std::to_string(data.size()) +
+                                        " bytes, starting with the byte 0x07 that marks binary UCD); only ASCII UCD is "
+                                        "read (a first line of 5 counts: nodes cells node-data cell-data model-data), "
+                                        "so write it as ASCII UCD or VTK");
     TextReader r(name, std::string(data));
     while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
 

@@ -192,6 +192,12 @@ Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
     PTVK_CHECK_OK(r.string("q_variable", m.options.q_variable));
     PTVK_CHECK_OK(r.choice("endian", m.options.endian, {"auto", "little", "big"}));
     PTVK_CHECK_OK(r.boolean("subdivide_quadratic", m.options.subdivide_quadratic));
+    if (r.has("time_step")) {
+        // Exodus II: the 0-based time step to read (absent: the last one).
+        std::uint32_t step = 0;
+        PTVK_CHECK_OK(r.uint("time_step", step, 0, 1u << 30));
+        m.options.time_step = step;
+    }
     if (r.has("raw")) {
         ObjectReader raw(r.at("raw"), "$.mesh.raw", ctx.file);
         PTVK_CHECK_OK(raw.check_object());

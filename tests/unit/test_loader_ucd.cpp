@@ -26,7 +26,8 @@ const std::string kTet = "4 1 1 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1 tet
 }  // namespace
 
 TEST(LoaderUcd, SpxLoadsWithTheDocumentedCountsRangeAndDegeneracy) {
-    auto m = load(std::string(PTVK_SHARED_DATA) + "/spx/spx.inp");
+    PTVK_NEED_SHARED_DATA("spx/spx.inp");
+    auto m = load(shared_data_path("spx/spx.inp"));
     ASSERT_TRUE(m.ok()) << m.error().message;
     EXPECT_EQ(m->vertex_count(), 2896u);
     EXPECT_EQ(m->tet_count(), 12936u);
@@ -192,7 +193,8 @@ TEST(LoaderUcdErrors, ZeroCellsBinaryAndGarbage) {
     EXPECT_NE(e.find("bad.inp"), std::string::npos) << e;
     EXPECT_NE(e.find("zero tetrahedra"), std::string::npos) << e;
     e = ucd_error(std::string("\x07\x00\x00\x00", 4));
-    EXPECT_NE(e.find("binary"), std::string::npos) << e;
+    EXPECT_NE(e.find("bad.inp: is a binary AVS UCD file (4 bytes, starting with the byte 0x07"), std::string::npos) << e;
+    EXPECT_NE(e.find("only ASCII UCD is read"), std::string::npos) << e;
     e = ucd_error("# header\nnodes cells\n");
     EXPECT_NE(e.find("bad.inp:2: expected an integer for the node count, got 'nodes'"), std::string::npos) << e;
     e = ucd_error("4 1 0 0 0\n1 0 0 0\n2 1 0 0 9\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 4\n");
