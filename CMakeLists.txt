@@ -33,6 +33,9 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Exodus II files are netCDF (engine/mesh/NcFile.cpp): Debian's libnetcdf-dev.
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 
 # ---------------------------------------------------------------- base library
 # Core utilities, meshes, scenes and the CPU side of PT: no Vulkan, so the
@@ -49,7 +52,7 @@ target_link_libraries(ptvk_base PUBLIC glm::glm nlohmann_json::nlohmann_json ZLI
 # glTF context geometry and cameras (engine/scene/GltfScene.cpp): Debian's
 # prebuilt tinygltf, used only when a scene names a glTF file.
 find_package(TinyGLTF REQUIRED)
-target_link_libraries(ptvk_base PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(ptvk_base PRIVATE TinyGLTF::TinyGLTF PkgConfig::NETCDF)
 target_compile_definitions(ptvk_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 if(PTVK_FUZZ)
@@ -68,7 +71,6 @@ endif()
 
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(OpenEXR REQUIRED)
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # ---------------------------------------------------------------- shaders
@@ -116,12 +118,19 @@ target_compile_options(ptvk_engine PRIVATE ${PTVK_WARNINGS})
 target_link_libraries(ptvk_engine PUBLIC ptvk_base Vulkan::Vulkan OpenEXR::OpenEXR PkgConfig::STB ${CMAKE_DL_LIBS})
 
 # ---------------------------------------------------------------- CLI
+# engine/app without main.cpp is a library, so the unit tests link the same
+# app code (the explorer's camera controller) the binary does.
 file(GLOB PTVK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/app/*.cpp)
-add_executable(ptvk ${PTVK_APP_SOURCES})
-target_compile_options(ptvk PRIVATE ${PTVK_WARNINGS})
+list(REMOVE_ITEM PTVK_APP_SOURCES ${CMAKE_SOURCE_DIR}/engine/app/main.cpp)
+add_library(ptvk_app STATIC ${PTVK_APP_SOURCES})
+target_compile_options(ptvk_app PRIVATE ${PTVK_WARNINGS})
 # GLFW is for the explorer's window only: the engine libraries stay free of it.
 find_package(glfw3 REQUIRED)
-target_link_libraries(ptvk PRIVATE ptvk_engine glfw)
+target_link_libraries(ptvk_app PUBLIC ptvk_engine PRIVATE glfw)
+target_compile_definitions(ptvk_app PRIVATE PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(ptvk ${CMAKE_SOURCE_DIR}/engine/app/main.cpp)
+target_compile_options(ptvk PRIVATE ${PTVK_WARNINGS})
+target_link_libraries(ptvk PRIVATE ptvk_app)
 target_compile_definitions(ptvk PRIVATE PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------- tests

@@ -10,12 +10,16 @@ bash scripts/setup.sh
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 export VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
 JOBS=$(nproc)
+# The tree setup.sh just built (it honours PTVK_BUILD_DIR the same way).
+BUILD_DIR=${PTVK_BUILD_DIR:-build}
 
 echo "== Release tests (validation layer on)"
-ctest --test-dir build --output-on-failure -j "$JOBS"
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
 
 echo "== Vulkan tests under synchronization validation"
-PTVK_SYNC_VALIDATION=1 ctest --test-dir build --output-on-failure -j "$JOBS" -R "Vk|Slab|SingleTet|Golden|cli_render"
+# Every test labelled vulkan (tests/CMakeLists.txt): the device unit tests,
+# the render, context and bench CLI tests, the stress suite and the explorer.
+PTVK_SYNC_VALIDATION=1 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -L vulkan
 
 echo "== ASan/UBSan build and tests"
 EXTRA=()
@@ -32,11 +36,24 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPTVK_FUZZ=
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 > /dev/null
 cmake --build build-fuzz
 FUZZ_SECONDS=${PTVK_FUZZ_SECONDS:-15}
+# Each target works on a copy of its seed corpus under build-fuzz/work/; a
+# crash, leak or timeout prints libFuzzer's whole report and leaves the
+# input that caused it in build-fuzz/artifacts/NAME/, whose path is printed.
 for f in build-fuzz/fuzz_*; do
   name=$(basename "$f"); corpus=tests/fuzz/corpus/${name#fuzz_}
-  work=$(mktemp -d); cp -r "$corpus"/. "$work"/ 2>/dev/null || true
+  work=build-fuzz/work/$name; artifacts=build-fuzz/artifacts/$name
+  rm -rf "$work"; mkdir -p "$work" "$artifacts"
+  cp -r "$corpus"/. "$work"/ 2>/dev/null || true
   echo "-- $name (${FUZZ_SECONDS}s)"
-  "$f" -max_total_time="$FUZZ_SECONDS" -rss_limit_mb=2048 -max_len=65536 -timeout=10 \
-       -artifact_prefix="$work/" "$work" 2>&1 | tail -n 2
+  log=build-fuzz/work/$name.log
+  if "$f" -max_total_time="$FUZZ_SECONDS" -rss_limit_mb=2048 -max_len=65536 -timeout=10 \
+       -artifact_prefix="$artifacts/" "$work" > "$log" 2>&1; then
+    tail -n 2 "$log"
+  else
+    cat "$log"
+    echo "FUZZ FAILURE in $name: the input is kept in $(pwd)/$artifacts/:"
+    ls -l "$artifacts"
+    exit 1
+  fi
 done
 echo "all tests passed"

@@ -1,15 +1,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The real data sets outside the repository. A test that needs one skips
+# (GTEST_SKIP in tests/unit/SharedDataSupport.hpp; exit 77 from
+# tests/cli/need_data.sh) when it is missing; $PTVK_DATA overrides the
+# root at run time for the unit tests.
+if(DEFINED ENV{PTVK_DATA})
+  set(PTVK_SHARED_DATA_DEFAULT "$ENV{PTVK_DATA}")
+else()
+  set(PTVK_SHARED_DATA_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data")
+endif()
+set(PTVK_SHARED_DATA_DIR "${PTVK_SHARED_DATA_DEFAULT}" CACHE PATH "Root of the outside data sets the tests use")
+
 # Unit tests: one executable, one source file per component.
 file(GLOB PTVK_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ptvk_unit ${PTVK_UNIT_SOURCES})
 target_compile_options(ptvk_unit PRIVATE ${PTVK_WARNINGS})
-target_link_libraries(ptvk_unit PRIVATE ptvk_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(ptvk_unit PRIVATE ptvk_app PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
 target_compile_definitions(ptvk_unit PRIVATE
   PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PTVK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PTVK_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  PTVK_SHARED_DATA="${PTVK_SHARED_DATA_DIR}"
   PTVK_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # The validation layer is on in every test (see tests/unit/VkTestSupport.hpp);
 # a lavapipe-only ICD keeps CI deterministic.
@@ -18,9 +29,30 @@ set(PTVK_TEST_ENV
   "PTVK_VALIDATION=1"
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg)
-gtest_discover_tests(ptvk_unit
-  PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 600
-  DISCOVERY_TIMEOUT 60)
+
+# Labels (ctest -L): cpu, vulkan (needs a device; the sync-validation run
+# selects these), cli, window (Xvfb), shared-data (skips without the outside
+# data), slow. The unit tests are discovered in four groups by gtest filter:
+# Vulkan fixtures, and the tests that start with PTVK_NEED_SHARED_DATA.
+set(PTVK_VULKAN_SUITES "VkTest.*:*/GoldenTest.*:*/SlabTest.*:*/SingleTetTest.*")
+set(PTVK_DATA_CPU_TESTS "LoaderUcd.Spx*:LoaderOff.MatchesSpx*:RawVolumeLoader.Neghip*:AvsFieldLoader.Lobster*:AvsFieldLoader.TruncatedData:Plot3dLoader.BluntFin*:Plot3dLoader.Combustor*:Plot3dLoader.PostIblank*")
+set(PTVK_DATA_VULKAN_TESTS "VkTest.*OnSpx:*/GoldenTest.*/spx*")
+foreach(group "vulkan;shared-data;${PTVK_DATA_VULKAN_TESTS}"
+              "vulkan;${PTVK_VULKAN_SUITES}-${PTVK_DATA_VULKAN_TESTS}"
+              "cpu;shared-data;${PTVK_DATA_CPU_TESTS}"
+              "cpu;-${PTVK_VULKAN_SUITES}:${PTVK_DATA_CPU_TESTS}")
+  list(POP_BACK group filter)
+  gtest_discover_tests(ptvk_unit TEST_FILTER "${filter}"
+    PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 600 LABELS "${group}"
+    DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# CLI tests need_data.sh DATA_FILE -- command: skip (77) if the data is missing.
+set(PTVK_NEED_DATA ${CMAKE_CURRENT_SOURCE_DIR}/cli/need_data.sh)
+# ptvk_label(LABEL tests...): adds a label to CLI tests.
+function(ptvk_label label)
+  set_property(TEST ${ARGN} APPEND PROPERTY LABELS ${label})
+endfunction()
 
 # CLI tests: run the real binary on scenes and files.
 file(GLOB PTVK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)

@@ -1,15 +1,23 @@
 # Tests of the ptvk binary itself: real files, real scenes, and bad input
 # that must fail with a clear message naming the file and place.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
-set(SHARED ${CMAKE_SOURCE_DIR}/../shared/data)
+set(SHARED ${PTVK_SHARED_DATA_DIR})
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes)
 function(ptvk_cli name kind regex)
   add_test(NAME cli_${name} COMMAND ${EXPECT} ${kind} "${regex}" -- $<TARGET_FILE:ptvk> ${ARGN})
-  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
+  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 LABELS cli)
+endfunction()
+# The same for a test that needs the outside data file `data` (a path under
+# ${SHARED}): skipped, saying so, when it is missing.
+function(ptvk_cli_data name data kind regex)
+  add_test(NAME cli_${name} COMMAND ${PTVK_NEED_DATA} ${SHARED}/${data} -- ${EXPECT} ${kind} "${regex}" --
+           $<TARGET_FILE:ptvk> ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77
+                       LABELS "cli;shared-data")
 endfunction()
 
-ptvk_cli(info_spx ok "tets: +12936.*" info ${SHARED}/spx/spx.inp)
-ptvk_cli(info_spx_degenerate ok "degenerate: +1 " info ${SHARED}/spx/spx.inp)
+ptvk_cli_data(info_spx spx/spx.inp ok "tets: +12936.*" info ${SHARED}/spx/spx.inp)
+ptvk_cli_data(info_spx_degenerate spx/spx.inp ok "degenerate: +1 " info ${SHARED}/spx/spx.inp)
 ptvk_cli(info_default_scene ok "tets: +82944" info ${CMAKE_SOURCE_DIR}/scenes/default.json)
 ptvk_cli(info_missing_file fail "nope.off: cannot open" info ${CMAKE_CURRENT_BINARY_DIR}/nope.off)
 ptvk_cli(scene_unknown_key fail "unknown_key.json: \\$\\.camera\\.fovy: unknown key" info ${BAD}/unknown_key.json)
@@ -22,10 +30,17 @@ ptvk_cli(unknown_command fail "unknown command" frobnicate)
 ptvk_cli(render_bad_frames fail "--frames needs an integer" render ${CMAKE_SOURCE_DIR}/scenes/default.json --frames abc)
 ptvk_cli(render_bad_sorter fail "default.json: \\$\\.render\\.sort: bad sorter .quick." render ${CMAKE_SOURCE_DIR}/scenes/default.json --set render.sort=quick -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 ptvk_cli(render_bad_device fail "matches no Vulkan device" render ${CMAKE_SOURCE_DIR}/scenes/default.json --device NoSuchGPU -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+# Exodus II through the CLI: the fuzz seed (written by tests/unit/ExodusTestWriter.hpp:
+# hex, shell, wedge, pyramid and tet blocks, nodal "t" and element "p").
+ptvk_cli(info_exodus ok "tets: +11$" info ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/exodus/mixed_64bit.exo)
+ptvk_cli(info_exodus_scalars ok "scalars: +t\\* p$" info ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/exodus/mixed_64bit.exo)
+ptvk_cli(render_exodus ok "wrote .*exodus.png" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/exodus_mixed.json
+         --validate -o ${CMAKE_CURRENT_BINARY_DIR}/exodus.png)
+ptvk_cli(info_exodus_time_step fail "time step 5 was asked for, but the file has 2 \\(0\\.\\.1\\)" info ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/exodus_mixed.json --set mesh.time_step=5)
 ptvk_cli(info_bad_mesh_file fail "bad_index.off:[0-9]+:" info ${CMAKE_CURRENT_SOURCE_DIR}/data/off/bad_index.off)
 ptvk_cli(render_default_small ok "wrote .*default_small.png" render ${CMAKE_SOURCE_DIR}/scenes/default.json
          --set image.width=96 --set image.height=96 -o ${CMAKE_CURRENT_BINARY_DIR}/default_small.png --validate)
-ptvk_cli(render_spx ok "12936 tets, [0-9]+ visible" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/spx_small.json
+ptvk_cli_data(render_spx spx/spx.inp ok "12936 tets, [0-9]+ visible" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/spx_small.json
          --data ${SHARED} -o ${CMAKE_CURRENT_BINARY_DIR}/spx_small.exr --validate)
 # A render whose report must hold the device, per-class counts and stage times.
 add_test(NAME cli_render_report COMMAND ${EXPECT} ok "bytes_per_tet.*" -- bash -c "$<TARGET_FILE:ptvk> render ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -o ${CMAKE_CURRENT_BINARY_DIR}/r.exr -q --validate && cat ${CMAKE_CURRENT_BINARY_DIR}/r.report.json")
@@ -55,16 +70,27 @@ foreach(scene ${PTVK_BENCH_SCENES})
     list(APPEND short --set "bench.colouring=[\"average\"]" --set "bench.sort=[\"bucket:20\"]"
                       --set "bench.framebuffer=[\"rgba32f\"]" --set bench.raster_baseline=false)
   endif()
+  # The scene's mesh file, if it has one, is outside data.
+  file(READ ${scene} scene_text)
+  string(JSON mesh_file ERROR_VARIABLE no_file GET "${scene_text}" mesh file)
+  set(need ${PTVK_NEED_DATA})
+  if(no_file)
+    set(data_label "")
+  else()
+    list(APPEND need ${SHARED}/${mesh_file})
+    set(data_label shared-data)
+  endif()
   add_test(NAME cli_bench_${name}
-    COMMAND bash -c "\"$<TARGET_FILE:ptvk>\" bench \"$0\" --data ${SHARED} -o ${out} -q --validate \"$@\" && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${out} && test -s ${out}/error_vs_time.png"
+    COMMAND ${need} -- bash -c "\"$<TARGET_FILE:ptvk>\" bench \"$0\" --data ${SHARED} -o ${out} -q --validate \"$@\" && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${out} && test -s ${out}/error_vs_time.png"
             ${scene} ${short})
-  set_tests_properties(cli_bench_${name} PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 900)
+  set_tests_properties(cli_bench_${name} PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77
+                       LABELS "cli;vulkan;slow;${data_label}")
 endforeach()
 
 # The numerical-stability suite (issue 5): every case must be finite, keep
 # alpha in [0, 1] and stay within its stated bound of the exact reference.
 add_test(NAME stress_suite COMMAND $<TARGET_FILE:ptvk> stress --validate -o ${CMAKE_CURRENT_BINARY_DIR}/stress.json)
-set_tests_properties(stress_suite PROPERTIES LABELS stress ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
+set_tests_properties(stress_suite PROPERTIES LABELS "stress;cli;vulkan;slow" ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
 ptvk_cli(stress_no_match fail "no stress case matches" stress --filter no-such-case)
 
 # glTF context (issue 8): an animation of 3 keyframes gives 3 frames with
@@ -81,3 +107,12 @@ set_tests_properties(cli_context_bench PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEO
 ptvk_cli(context_bad_gltf fail "lines.gltf.*meshes\\[0\\]\\.primitives\\[0\\]" render ${CTX}/context_lines.json -o ${CMAKE_CURRENT_BINARY_DIR}/lines.exr)
 ptvk_cli(context_unknown_key fail "context_quad.json: [$].context.cam: unknown key" render ${CTX}/context_quad.json --set context.cam=1)
 ptvk_cli(context_unknown_camera fail "no camera named 'Side'.*'Top'" render ${CTX}/context_quad.json --set context.camera=Side)
+
+# Labels of the tests above that are not plain ptvk_cli ones, and the
+# ptvk_cli ones that open a Vulkan device (render, reference against PT,
+# bench, context renders): the sync-validation run selects `-L vulkan`.
+ptvk_label(cli cli_render_report cli_reference_vs_pt cli_diff_size_mismatch cli_context_animation_frames
+           cli_context_bench)
+ptvk_label(vulkan cli_render_exodus cli_render_bad_device cli_render_default_small cli_render_spx cli_render_report cli_reference_vs_pt
+           cli_context_animation_frames cli_context_quad_render cli_context_bench cli_context_bad_gltf
+           cli_context_unknown_key cli_context_unknown_camera)

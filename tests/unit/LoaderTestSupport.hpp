@@ -3,6 +3,8 @@
 // a few mesh measurements the loaders' tests compare against.
 #pragma once
 
+#include "SharedDataSupport.hpp"
+
 #include "core/FileBytes.hpp"
 #include "core/Result.hpp"
 #include "mesh/MeshLoader.hpp"
@@ -24,9 +26,6 @@ namespace ptvk::test {
 
 // Files committed under tests/data.
 inline std::string test_data_path(const std::string& rel) { return std::string(PTVK_TEST_DATA) + "/" + rel; }
-
-// The large real data sets outside the repository (../shared/data).
-inline std::string shared_data_path(const std::string& rel) { return std::string(PTVK_SHARED_DATA) + "/" + rel; }
 
 // The whole file, or "" after a failed expectation.
 inline std::string bytes_of(const std::string& path) {

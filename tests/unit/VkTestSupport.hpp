@@ -3,6 +3,8 @@
 // validation message fails the test that produced it.
 #pragma once
 
+#include "SharedDataSupport.hpp"
+
 #include "mesh/TetMesh.hpp"
 #include "render/PtRenderer.hpp"
 #include "scene/Camera.hpp"

@@ -30,8 +30,15 @@ class GoldenTest : public VkTest, public ::testing::WithParamInterface<std::stri
 TEST_P(GoldenTest, MatchesCommittedImage) {
     const fs::path dir = fs::path(PTVK_SOURCE_DIR) / "tests" / "golden";
     const std::string name = GetParam();
+    // A golden scene whose mesh is a file takes it from the data root.
+    auto scene_text = read_file_bytes(dir / (name + ".json"));
+    ASSERT_TRUE(scene_text.ok()) << scene_text.error().message;
+    const auto scene_json = nlohmann::json::parse(*scene_text, nullptr, false);
+    if (scene_json.is_object() && scene_json.contains("mesh") && scene_json["mesh"].contains("file")) {
+        PTVK_NEED_SHARED_DATA(scene_json["mesh"]["file"].get<std::string>());
+    }
     SceneLoadOptions opts;
-    opts.data_roots = {PTVK_SHARED_DATA};
+    opts.data_roots = {shared_data_root()};
     auto scene = load_scene(dir / (name + ".json"), opts);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
     auto tol_text = read_file_bytes(dir / (name + ".tolerance"));

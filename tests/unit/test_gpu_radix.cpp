@@ -188,7 +188,8 @@ TEST_F(VkTest, GpuRadixImageMatchesExactSortOnASyntheticMesh) {
 }
 
 TEST_F(VkTest, GpuRadixImageMatchesExactSortOnSpx) {
-    const std::filesystem::path file = std::filesystem::path(PTVK_SHARED_DATA) / "spx" / "spx.inp";
+    PTVK_NEED_SHARED_DATA("spx/spx.inp");
+    const std::filesystem::path file = test::shared_data_path("spx/spx.inp");
     if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not here";
     auto mesh = load_mesh_file(file);
     ASSERT_TRUE(mesh.ok()) << mesh.error().message;

@@ -83,7 +83,8 @@ TEST(LoaderOff, MatchesSpxUcdWhenBuiltFromTheKvsmlTriple) {
     // spx_coord.dat / spx_value.dat / spx_connect.dat hold the same mesh as
     // spx.inp (shared/data/spx/README.md), with 0-based connectivity: as an
     // OFF file it must load to the same mesh.
-    const std::string dir = std::string(PTVK_SHARED_DATA) + "/spx/";
+    PTVK_NEED_SHARED_DATA("spx");
+    const std::string dir = shared_data_path("spx/");
     auto coords = read_file_bytes(dir + "spx_coord.dat");
     auto values = read_file_bytes(dir + "spx_value.dat");
     auto connect = read_file_bytes(dir + "spx_connect.dat");

@@ -155,6 +155,7 @@ std::string message(const Result<TetMesh>& r) { return r.ok() ? std::string("(lo
 // ---- real data ---------------------------------------------------------------
 
 TEST(Plot3dLoader, BluntFinCountsRangeAndDegenerates) {
+    PTVK_NEED_SHARED_DATA("blunt/bluntfinq.bin");
     const auto xyz = bytes_of(shared_data_path("blunt/bluntfinxyz.bin"));
     const auto q = bytes_of(shared_data_path("blunt/bluntfinq.bin"));  // 484 trailing zero bytes
     auto r = parse_plot3d("bluntfinxyz.bin", xyz, "bluntfinq.bin", q);
@@ -182,6 +183,7 @@ TEST(Plot3dLoader, BluntFinCountsRangeAndDegenerates) {
 }
 
 TEST(Plot3dLoader, BluntFinGridAloneDefaultsToX) {
+    PTVK_NEED_SHARED_DATA("blunt/bluntfinxyz.bin");
     const auto xyz = bytes_of(shared_data_path("blunt/bluntfinxyz.bin"));
     auto r = parse_plot3d("bluntfinxyz.bin", xyz, "", "");
     ASSERT_TRUE(r.ok()) << message(r);
@@ -202,6 +204,7 @@ TEST(Plot3dLoader, BluntFinGridAloneDefaultsToX) {
 }
 
 TEST(Plot3dLoader, BluntFinForcedEndianness) {
+    PTVK_NEED_SHARED_DATA("blunt/bluntfinxyz.bin");
     const auto xyz = bytes_of(shared_data_path("blunt/bluntfinxyz.bin"));
     MeshLoadOptions o;
     o.endian = "big";
@@ -215,6 +218,7 @@ TEST(Plot3dLoader, BluntFinForcedEndianness) {
 }
 
 TEST(Plot3dLoader, CombustorCounts) {
+    PTVK_NEED_SHARED_DATA("comb/combq.bin");
     const auto xyz = bytes_of(shared_data_path("comb/combxyz.bin"));
     const auto q = bytes_of(shared_data_path("comb/combq.bin"));
     MeshLoadOptions o;
@@ -231,6 +235,7 @@ TEST(Plot3dLoader, CombustorCounts) {
 }
 
 TEST(Plot3dLoader, PostIblankMinusOneDoesNotBlank) {
+    PTVK_NEED_SHARED_DATA("post/postq.bin");
     const auto xyz = bytes_of(shared_data_path("post/postxyz.bin"));
     const auto q = bytes_of(shared_data_path("post/postq.bin"));
     auto r = parse_plot3d("postxyz.bin", xyz, "postq.bin", q);

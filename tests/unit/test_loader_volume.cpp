@@ -61,6 +61,7 @@ const std::string kFF = "\f\f";
 // ---- raw volumes -------------------------------------------------------------
 
 TEST(RawVolumeLoader, NeghipSixSplit) {
+    PTVK_NEED_SHARED_DATA("neghip/neghip_64x64x64_uint8.raw");
     const auto data = bytes_of(shared_data_path("neghip/neghip_64x64x64_uint8.raw"));
     auto o = raw_opts({64, 64, 64}, "uint8");
     o.split = HexSplit::Six;
@@ -196,6 +197,7 @@ TEST(RawVolumeLoader, NonFiniteVoxelNamesItsIndex) {
 // ---- AVS fields --------------------------------------------------------------
 
 TEST(AvsFieldLoader, LobsterSixSplit) {
+    PTVK_NEED_SHARED_DATA("lobster/lobster.fld");
     const auto data = bytes_of(shared_data_path("lobster/lobster.fld"));
     MeshLoadOptions o;
     o.split = HexSplit::Six;
@@ -274,6 +276,7 @@ TEST(AvsFieldLoader, ExtentsLabelAndTrailingExtents) {
 }
 
 TEST(AvsFieldLoader, TruncatedData) {
+    PTVK_NEED_SHARED_DATA("lobster/lobster.fld");
     const auto data = bytes_of(shared_data_path("lobster/lobster.fld"));
     auto r = parse_avs_field("lobster.fld", data.substr(0, data.size() - 1000));
     ASSERT_FALSE(r.ok());
