@@ -37,15 +37,27 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg)
 set(PTVK_VULKAN_SUITES "VkTest.*:*/GoldenTest.*:*/SlabTest.*:*/SingleTetTest.*")
 set(PTVK_DATA_CPU_TESTS "LoaderUcd.Spx*:LoaderOff.MatchesSpx*:RawVolumeLoader.Neghip*:AvsFieldLoader.Lobster*:AvsFieldLoader.TruncatedData:Plot3dLoader.BluntFin*:Plot3dLoader.Combustor*:Plot3dLoader.PostIblank*")
 set(PTVK_DATA_VULKAN_TESTS "VkTest.*OnSpx:*/GoldenTest.*/spx*")
+# List-valued properties (LABELS, ENVIRONMENT) do not survive
+# gtest_discover_tests' PROPERTIES in CMake 3.25 (only their first item
+# arrived: the unit tests ran without PTVK_VALIDATION=1), so ctest sets them
+# from ptvk_unit_properties.cmake after the discovered tests are defined.
+set(group_index 0)
+set(unit_properties "")
 foreach(group "vulkan;shared-data;${PTVK_DATA_VULKAN_TESTS}"
               "vulkan;${PTVK_VULKAN_SUITES}-${PTVK_DATA_VULKAN_TESTS}"
               "cpu;shared-data;${PTVK_DATA_CPU_TESTS}"
               "cpu;-${PTVK_VULKAN_SUITES}:${PTVK_DATA_CPU_TESTS}")
   list(POP_BACK group filter)
-  gtest_discover_tests(ptvk_unit TEST_FILTER "${filter}"
-    PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 600 LABELS "${group}"
-    DISCOVERY_TIMEOUT 60)
+  math(EXPR group_index "${group_index} + 1")
+  gtest_discover_tests(ptvk_unit TEST_FILTER "${filter}" TEST_LIST ptvk_unit_group${group_index} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600)
+  string(APPEND unit_properties
+    "if(ptvk_unit_group${group_index})\n"
+    "  set_tests_properties(\${ptvk_unit_group${group_index}} PROPERTIES LABELS \"${group}\" ENVIRONMENT \"${PTVK_TEST_ENV}\")\n"
+    "endif()\n")
 endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ptvk_unit_properties.cmake "${unit_properties}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/ptvk_unit_properties.cmake)
 
 # CLI tests need_data.sh DATA_FILE -- command: skip (77) if the data is missing.
 set(PTVK_NEED_DATA ${CMAKE_CURRENT_SOURCE_DIR}/cli/need_data.sh)

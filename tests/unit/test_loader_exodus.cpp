@@ -293,6 +293,10 @@ TEST(LoaderExodus, WrongNodesPerElementIsAnError) {
                              "hexahedron named HEX8 has 8");
     s.blocks[0].type = "HEX";
     EXPECT_HAS(error_for(s), "a hexahedron has 8, 9, 20, 27");
+    // A count Exodus allows for hexes, but not the one the type names.
+    s.blocks[0] = {"HEX8", 20, std::vector<long long>(20, 1)};
+    s.element.clear();
+    EXPECT_HAS(error_for(s), "'connect1' has 20 nodes per element; a hexahedron named HEX8 has 8");
 }
 
 TEST(LoaderExodus, WrongSizesOfCountsAndVariablesAreErrors) {
