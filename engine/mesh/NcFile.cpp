@@ -1,5 +1,7 @@
 #include "mesh/NcFile.hpp"
 
+#include "mesh/NcClassicHeader.hpp"
+
 #include <netcdf.h>
 #include <netcdf_mem.h>
 
@@ -44,6 +46,7 @@ Result<NcFile> NcFile::open_memory(const std::string& name, std::string_view dat
                                         (data.empty() ? std::string("is empty")
                                                       : "starts with '" + first_bytes(data) + "' (" +
                                                             std::to_string(data.size()) + " bytes)"));
+    if (data.substr(0, 3) == "CDF") PTVK_CHECK_OK(check_classic_header(name, data));
     int ncid = -1;
     // NC_NOWRITE: netCDF reads the bytes in place and never writes to them,
     // so casting away const is safe.

@@ -329,3 +329,20 @@ TEST(LoaderExodus, NonFiniteNodalValueIsRefusedWithItsName) {
     EXPECT_HAS(error_for(s), "bad.exo");
     EXPECT_HAS(error_for(s), "temperature");
 }
+
+TEST(LoaderExodus, HeaderLengthsBeyondTheFileAreRefusedBeforeNetCdfAllocates) {
+    // netCDF 4.9.0 would calloc a name of the stated length (fuzz_exodus
+    // found it); the first dimension's name length sits at byte 16 of a
+    // classic header: magic, numrecs, the dimension tag and count.
+    std::string bytes = write_exodus(two_tets());
+    ASSERT_EQ(bytes.substr(8, 4), std::string("\0\0\0\x0a", 4));
+    bytes.replace(16, 4, std::string("\x7f\xff\xff\xf0", 4));
+    EXPECT_HAS(error_for(bytes), "bad.exo: byte 20: netCDF header: dimension name declares 2147483632 bytes");
+    // A variable count no file of this size can hold: the variable tag
+    // follows the absent global attribute list (two zero words).
+    std::string vars = write_exodus(two_tets());
+    const std::size_t tag = vars.find(std::string("\0\0\0\0\0\0\0\0\0\0\0\x0b", 12));
+    ASSERT_NE(tag, std::string::npos);
+    vars.replace(tag + 12, 4, std::string("\x10\0\0\0", 4));
+    EXPECT_HAS(error_for(vars), "268435456 variables declared, more than the remaining");
+}
