@@ -140,10 +140,12 @@ private:
         return f_.read_doubles(*id, "coord", {std::size_t(axis), 0}, {1, num_nodes_});
     }
 
+    // num_nodes is only a header number: the positions are sized after the
+    // first coordinate array was read (a read the file's size bounds).
     Result<void> read_coordinates() {
-        mesh_.positions.resize(num_nodes_);
         for (int axis = 0; axis < 3; ++axis) {
             PTVK_TRY(const auto c, coordinate(axis));
+            mesh_.positions.resize(num_nodes_);
             for (std::size_t i = 0; i < num_nodes_; ++i) mesh_.positions[i][axis] = c[i];
         }
         return success();

@@ -346,3 +346,14 @@ TEST(LoaderExodus, HeaderLengthsBeyondTheFileAreRefusedBeforeNetCdfAllocates) {
     vars.replace(tag + 12, 4, std::string("\x10\0\0\0", 4));
     EXPECT_HAS(error_for(vars), "268435456 variables declared, more than the remaining");
 }
+
+TEST(LoaderExodus, HugeNodeCountInTheHeaderIsAnErrorNotAnAllocation) {
+    // num_nodes is a header number; fuzz_exodus found the positions sized
+    // from it before any coordinate was read (a 2 KB file, 88 GB asked).
+    std::string bytes = write_exodus(two_tets());
+    const std::string dim("num_nodes\0\0\0", 12);
+    const std::size_t at = bytes.find(dim);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + dim.size(), 4, std::string("\x7f\0\0\0", 4));
+    EXPECT_HAS(error_for(bytes), "bad.exo: ");
+}
