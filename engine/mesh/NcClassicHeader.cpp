@@ -13,9 +13,12 @@
 //   attr      = name nc_type nelems values       values padded to 4
 //   var       = name nelems [dimid ...] vatt_list nc_type vsize begin
 //               dimid and vsize nelems-sized; begin 4 bytes in CDF-1, else 8
+//   A dimension of length 0 is the unlimited (record) one; only a
+//   variable's first dimension may be it.
 #include "mesh/NcClassicHeader.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace ptvk {
 namespace {
@@ -60,6 +63,10 @@ private:
 
     Result<void> name(const char* what) {
         PTVK_TRY(const std::uint64_t len, count(what));
+        // Checked before padding: a CDF-5 length near 2^64 would wrap.
+        if (len > d_.size() - pos_)
+            return fail(std::string(what) + " name declares " + std::to_string(len) + " bytes, more than the " +
+                        std::to_string(d_.size() - pos_) + " that remain");
         return skip(padded(len), std::string(what) + " name");
     }
 
@@ -71,17 +78,26 @@ private:
         return success();
     }
 
+    // The byte size of an nc_type: 1..6 in every version, 7..11 in CDF-5.
+    Result<std::uint64_t> type_size(const char* what) {
+        PTVK_TRY(const std::uint64_t type, word(4, what));
+        switch (type) {
+            case 1: case 2: return 1;  // byte, char
+            case 3: return 2;          // short
+            case 4: case 5: return 4;  // int, float
+            case 6: return 8;          // double
+            case 7: if (cdf5_) return 1; break;           // ubyte
+            case 8: if (cdf5_) return 2; break;           // ushort
+            case 9: if (cdf5_) return 4; break;           // uint
+            case 10: case 11: if (cdf5_) return 8; break;  // int64, uint64
+            default: break;
+        }
+        return fail(std::string(what) + " " + std::to_string(type) + " is not a netCDF type of this version");
+    }
+
     Result<void> attribute() {
         PTVK_CHECK_OK(name("attribute"));
-        PTVK_TRY(const std::uint64_t type, word(4, "attribute type"));
-        std::uint64_t size = 0;
-        switch (type) {
-            case 1: case 2: case 7: size = 1; break;  // byte, char, ubyte
-            case 3: case 8: size = 2; break;          // short, ushort
-            case 4: case 5: case 9: size = 4; break;  // int, float, uint
-            case 6: case 10: case 11: size = 8; break;  // double, int64, uint64
-            default: return fail("attribute type " + std::to_string(type) + " is not a netCDF type");
-        }
+        PTVK_TRY(const std::uint64_t size, type_size("attribute type"));
         PTVK_TRY(const std::uint64_t n, count("attribute length"));
         if (n > (d_.size() - pos_) / size) return fail("attribute of " + std::to_string(n) + " values does not fit");
         return skip(padded(n * size), "attribute values");
@@ -92,9 +108,23 @@ private:
         PTVK_TRY(const std::uint64_t ndims, count("variable rank"));
         const std::uint64_t id_bytes = cdf5_ ? 8 : 4;
         PTVK_CHECK_OK(check_items(ndims, id_bytes, "variable dimension id"));
-        PTVK_CHECK_OK(skip(ndims * id_bytes, "variable dimension ids"));
+        // Only a variable's first dimension may be the record (length 0,
+        // unlimited) one. netCDF 4.9.0 divides by a later zero length in
+        // NC_check_vlen (SIGFPE; fuzz_exodus found it), so refuse it here.
+        for (std::uint64_t k = 0; k < ndims; ++k) {
+            PTVK_TRY(const std::uint64_t id, word(id_bytes, "a dimension id"));
+            if (id >= dim_lengths_.size())
+                return fail("variable dimension id " + std::to_string(id) + " names no dimension (there are " +
+                            std::to_string(dim_lengths_.size()) + ")");
+            if (k > 0 && dim_lengths_[static_cast<std::size_t>(id)] == 0)
+                return fail("variable dimension " + std::to_string(k) +
+                            " is the unlimited dimension, which only a first dimension may be");
+        }
         PTVK_CHECK_OK(list(0x0C, "variable attribute"));
-        PTVK_CHECK_OK(skip(4, "variable type"));
+        // netCDF 4.9.0 divides by the type's size (NC_check_vlen): a bad
+        // type is a SIGFPE there.
+        PTVK_TRY(const std::uint64_t size, type_size("variable type"));
+        (void)size;
         PTVK_CHECK_OK(skip(id_bytes, "variable size"));
         return skip(d_[3] == 1 ? 4 : 8, "variable offset");
     }
@@ -109,7 +139,8 @@ private:
         for (std::uint64_t i = 0; i < n; ++i) {
             if (tag == 0x0A) {
                 PTVK_CHECK_OK(name("dimension"));
-                PTVK_CHECK_OK(skip(cdf5_ ? 8 : 4, "dimension length"));
+                PTVK_TRY(const std::uint64_t len, count("dimension length"));
+                dim_lengths_.push_back(len);
             } else if (tag == 0x0C) {
                 PTVK_CHECK_OK(attribute());
             } else {
@@ -123,6 +154,7 @@ private:
     std::string_view d_;
     bool cdf5_;
     std::size_t pos_ = 0;
+    std::vector<std::uint64_t> dim_lengths_;  // bounded: each dimension took >= 8 header bytes
 };
 
 }  // namespace

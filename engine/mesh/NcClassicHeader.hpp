@@ -2,9 +2,10 @@
 // CDF-5), done before netCDF opens it. netCDF 4.9.0's header reader
 // allocates every name and attribute at the length the header states
 // before checking it against the file (fuzz_exodus turned a 2 KB file into
-// a multi-gigabyte calloc inside nc_open_mem), so this walk checks each
-// count and length against the bytes that remain and refuses a header that
-// claims more than the file holds. It reads nothing else: netCDF still
+// a multi-gigabyte calloc inside nc_open_mem) and divides by a zero
+// dimension length that a later dimension of a variable may have (SIGFPE),
+// so this walk checks each count and length against the bytes that remain,
+// and each variable's dimension ids, and refuses such a header. It reads nothing else: netCDF still
 // parses the file. Private to engine/mesh.
 #pragma once
 

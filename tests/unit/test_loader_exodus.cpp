@@ -357,3 +357,28 @@ TEST(LoaderExodus, HugeNodeCountInTheHeaderIsAnErrorNotAnAllocation) {
     bytes.replace(at + dim.size(), 4, std::string("\x7f\0\0\0", 4));
     EXPECT_HAS(error_for(bytes), "bad.exo: ");
 }
+
+TEST(LoaderExodus, HeaderThatWouldMakeNetCdfDivideByZeroIsRefused) {
+    // netCDF 4.9.0's NC_check_vlen divides by the variable type's size and
+    // by the product of its dimensions (SIGFPE; fuzz_exodus found both).
+    std::string bytes = write_exodus(two_tets());
+    const std::string time_whole("\0\0\0\x0atime_whole\0\0", 16);
+    const std::size_t tw = bytes.find(time_whole);
+    ASSERT_NE(tw, std::string::npos);
+    // name, rank 1, one dimension id, absent attribute list, then the type.
+    const std::size_t type_at = tw + time_whole.size() + 4 + 4 + 8;
+    ASSERT_EQ(bytes.substr(type_at, 4), std::string("\0\0\0\x06", 4));  // NC_DOUBLE
+    bytes.replace(type_at, 4, std::string("\0\0\0\x0c", 4));
+    EXPECT_HAS(error_for(bytes), "netCDF header: variable type 12 is not a netCDF type");
+
+    // vals_nod_var1 [time_step][num_nodes] with its second dimension made
+    // the unlimited time_step (dimension id 5 in the writer's order).
+    std::string rec = write_exodus(two_tets());
+    const std::string var("\0\0\0\x0dvals_nod_var1\0\0\0", 20);
+    const std::size_t v = rec.find(var);
+    ASSERT_NE(v, std::string::npos);
+    const std::size_t second_dim = v + var.size() + 4 + 4;
+    ASSERT_EQ(rec.substr(second_dim, 4), std::string("\0\0\0\x02", 4));  // num_nodes
+    rec.replace(second_dim, 4, std::string("\0\0\0\x05", 4));
+    EXPECT_HAS(error_for(rec), "variable dimension 1 is the unlimited dimension");
+}
