@@ -33,6 +33,7 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
     if (ext == ".msh") return parse_gmsh(name, data, opts);
     if (ext == ".fld") return parse_avs_field(name, data, opts);
     if (ext == ".raw") return parse_raw_volume(name, data, opts);
+    if (ext == ".exo" || ext == ".e" || ext == ".ex2") return parse_exodus(name, data, opts);
     if (ext == ".xyz" || ext == ".bin" || ext == ".x" || ext == ".p3d") {
         std::string q;
         if (!opts.q_file.empty()) {
@@ -41,7 +42,7 @@ Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoad
         return parse_plot3d(name, data, opts.q_file.string(), q, opts);
     }
     return Error::in_file(name, "unknown mesh format '" + ext +
-                                    "' (expected .off .inp .vtk .vtu .vts .vtr .vti .pvtu .pvts .pvtr .pvti .vtm .pvd .msh .fld "
+                                    "' (expected .off .inp .vtk .vtu .vts .vtr .vti .pvtu .pvts .pvtr .pvti .vtm .pvd .msh .fld .exo .e .ex2 "
                                     ".raw, or PLOT3D .xyz/.bin/.x/.p3d)");
 }
 

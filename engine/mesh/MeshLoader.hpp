@@ -53,8 +53,8 @@ struct MeshLoadOptions {
         std::int64_t index = -1;  // used when name is empty
     };
     std::vector<BlockSelector> blocks;
-    // Time series (.pvd; Exodus II shares the field): the 0-based time step,
-    // in increasing time; -1 takes the format's default (.pvd the first).
+    // Time series (.pvd, Exodus II): the 0-based time step, in increasing
+    // time; -1 takes the format's default (.pvd the first, Exodus the last).
     std::int64_t time_step = -1;
     // .pvd: the time step by its time value instead (not with time_step).
     std::optional<double> time;
@@ -73,7 +73,7 @@ struct MeshSourceInfo {
 
 // Picks the format from the extension (.off .inp .vtk .vtu .vts .vtr .vti
 // .pvtu .pvts .pvtr .pvti .vtm .pvd .msh .xyz/.bin with a q file, .raw,
-// .fld) and loads it. `info`, if given, receives what the file was made of.
+// .fld, .exo/.e/.ex2) and loads it. `info`, if given, receives what the file was made of.
 Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts = {},
                                MeshSourceInfo* info = nullptr);
 
@@ -102,6 +102,9 @@ Result<TetMesh> parse_plot3d(const std::string& xyz_name, std::string_view xyz, 
                              std::string_view q, const MeshLoadOptions& opts = {});
 Result<TetMesh> parse_raw_volume(const std::string& name, std::string_view data, const MeshLoadOptions& opts);
 Result<TetMesh> parse_avs_field(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
+// Exodus II (netCDF classic, 64-bit offset, CDF-5 or netCDF-4); read_exodus
+// in ExodusLoader.hpp also reports the skipped blocks and the time step.
+Result<TetMesh> parse_exodus(const std::string& name, std::string_view data, const MeshLoadOptions& opts = {});
 
 // A structured volume of scalars (x fastest) with spacing, as tets.
 TetMesh volume_to_tets(std::array<std::uint32_t, 3> dims, std::array<double, 3> spacing,
