@@ -75,16 +75,35 @@ Result<RgbaImage> read_exr(const std::filesystem::path& path) {
 
 std::uint8_t srgb_byte(double encoded) { return static_cast<std::uint8_t>(std::lround(encoded * 255.0)); }
 
-Result<void> write_png(const std::filesystem::path& path, const RgbaImage& img, const glm::dvec3& bg) {
-    std::vector<unsigned char> rgb(std::size_t(img.width) * img.height * 3);
+std::vector<std::uint8_t> srgb_rgb8(const RgbaImage& img, const glm::dvec3& bg) {
+    std::vector<std::uint8_t> rgb(std::size_t(img.width) * img.height * 3);
     for (std::size_t i = 0; i < std::size_t(img.width) * img.height; ++i) {
         const glm::dvec3 c = composite_srgb(&img.pixels[4 * i], bg);
         for (int k = 0; k < 3; ++k) rgb[3 * i + k] = srgb_byte(c[k]);
     }
+    return rgb;
+}
+
+Result<void> write_png(const std::filesystem::path& path, const RgbaImage& img, const glm::dvec3& bg) {
+    const std::vector<std::uint8_t> rgb = srgb_rgb8(img, bg);
     if (!stbi_write_png(path.string().c_str(), static_cast<int>(img.width), static_cast<int>(img.height), 3, rgb.data(),
                         static_cast<int>(img.width * 3)))
         return Error::in_file(path.string(), "cannot write PNG");
     return success();
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const RgbaImage& img, const glm::dvec3& bg) {
+    const std::vector<std::uint8_t> rgb = srgb_rgb8(img, bg);
+    std::vector<std::uint8_t> png;
+    auto append = [](void* ctx, void* data, int size) {
+        auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
+        const auto* bytes = static_cast<const std::uint8_t*>(data);
+        out->insert(out->end(), bytes, bytes + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, static_cast<int>(img.width), static_cast<int>(img.height), 3, rgb.data(),
+                                static_cast<int>(img.width * 3)))
+        return Error{"cannot encode a " + std::to_string(img.width) + "x" + std::to_string(img.height) + " PNG"};
+    return png;
 }
 
 Result<void> write_image(const std::filesystem::path& path, const RgbaImage& img, const glm::dvec3& bg) {

@@ -23,6 +23,11 @@ Result<void> write_exr(const std::filesystem::path& path, const RgbaImage& image
 Result<RgbaImage> read_exr(const std::filesystem::path& path);
 // Composites over `background` (linear RGB), encodes sRGB, writes 8-bit RGB.
 Result<void> write_png(const std::filesystem::path& path, const RgbaImage& image, const glm::dvec3& background);
+// The image composited over `background` and sRGB encoded, 8-bit RGB
+// row-major: the bytes write_png stores.
+std::vector<std::uint8_t> srgb_rgb8(const RgbaImage& image, const glm::dvec3& background);
+// The PNG file write_png writes, in memory.
+Result<std::vector<std::uint8_t>> encode_png(const RgbaImage& image, const glm::dvec3& background);
 // Writes by extension: .exr or .png.
 Result<void> write_image(const std::filesystem::path& path, const RgbaImage& image, const glm::dvec3& background);
 
