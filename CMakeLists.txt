@@ -13,6 +13,22 @@ option(PTVK_WERROR "Treat warnings as errors" OFF)
 option(PTVK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PTVK_FUZZ "Build only the loaders and their libFuzzer targets (clang)" OFF)
 option(PTVK_TESTS "Build the test suite" ON)
+option(PTVK_PYTHON "Build the Python module ptvk._core (python/)" OFF)
+# scikit-build-core (`pip install .`, pyproject.toml) configures the same
+# tree with the module on and builds only the module's target, so the
+# build folder scripts/setup.sh made is reused as it is.
+if(SKBUILD)
+  set(PTVK_PYTHON ON)
+endif()
+if(PTVK_PYTHON)
+  # The static engine libraries go into a shared extension module, so the
+  # whole tree (the ptvk binary too, which is PIE anyway) is PIC.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  find_program(PTVK_CCACHE ccache)
+  if(PTVK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${PTVK_CCACHE})
+  endif()
+endif()
 
 # -Wno-restrict: GCC 12 false positives inside std::string (GCC bug 105329).
 # -Wno-missing-field-initializers: the Vulkan idiom `VkFoo x{VK_STRUCTURE_TYPE_FOO}`
@@ -108,12 +124,18 @@ file(GLOB PTVK_GPU_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/engine/image/*.cpp
      ${CMAKE_SOURCE_DIR}/engine/reference/*.cpp
      ${CMAKE_SOURCE_DIR}/engine/metrics/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/render/*.cpp)
+     ${CMAKE_SOURCE_DIR}/engine/render/*.cpp
+     ${CMAKE_SOURCE_DIR}/engine/run/*.cpp)
 add_library(ptvk_engine STATIC ${PTVK_GPU_SOURCES} ${PTVK_SHADER_DIR}/ShaderBlobs.cpp)
 add_dependencies(ptvk_engine ptvk_shaders)
 target_include_directories(ptvk_engine PRIVATE ${PTVK_SHADER_DIR})
 target_compile_options(ptvk_engine PRIVATE ${PTVK_WARNINGS})
 target_link_libraries(ptvk_engine PUBLIC ptvk_base Vulkan::Vulkan OpenEXR::OpenEXR PkgConfig::STB ${CMAKE_DL_LIBS})
+
+# ---------------------------------------------------------------- Python module
+if(PTVK_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # ---------------------------------------------------------------- CLI
 file(GLOB PTVK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/app/*.cpp)

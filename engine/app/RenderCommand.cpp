@@ -5,8 +5,7 @@
 #include "image/ImageIo.hpp"
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
-#include "scene/Camera.hpp"
-#include "scene/SceneContext.hpp"
+#include "run/RenderSetup.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -16,23 +15,23 @@ namespace ptvk::app {
 namespace {
 
 Result<int> run_render(const CommonArgs& a) {
-    PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
-    if (extra_flag(a, "--baseline")) scene.render.raster_baseline = true;
+    SceneLoadOptions scene_opts = scene_options(a);
+    if (extra_flag(a, "--baseline")) scene_opts.overrides.push_back("render.raster_baseline=true");
+    // Scene, mesh, glTF context, device and renderer: the same setup the
+    // Python module uses (engine/run/RenderSetup.hpp).
+    PTVK_TRY(auto setup, RenderSetup::load(a.positional[0], scene_opts, device_options(a)));
+    const Scene& scene = setup->scene();
+    const TetMesh& mesh = setup->mesh();
+    vk::Device* device = &setup->device();
+    PtRenderer* renderer = &setup->renderer();
     std::filesystem::path out = !a.output.empty() ? std::filesystem::path(a.output)
                                 : !scene.output.image.empty() ? scene.output.image
                                                               : std::filesystem::path("ptvk_render.exr");
     std::filesystem::path report = scene.output.report.empty() || !a.output.empty()
                                        ? std::filesystem::path(out).replace_extension(".report.json")
                                        : scene.output.report;
-    PTVK_TRY(TetMesh mesh, load_scene_mesh(scene.mesh));
-    // A glTF context: opaque geometry, a camera, its animation (none are
-    // loaded or built for a scene without one).
-    PTVK_TRY(const SceneContext context, load_scene_context(scene));
-    PTVK_TRY(auto device, vk::Device::create(device_options(a)));
-    PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
-    const double aspect = double(scene.image.width) / double(scene.image.height);
     // An animation gives one frame per keyframe unless --frames says otherwise.
-    const std::string default_frames = std::to_string(std::max(1u, context.keyframes()));
+    const std::string default_frames = std::to_string(setup->default_frames());
     const auto frames_arg = parse_int(extra_value(a, "--frames", default_frames));
     if (!frames_arg || *frames_arg < 1 || *frames_arg > 100000)
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
@@ -41,8 +40,7 @@ Result<int> run_render(const CommonArgs& a) {
     FrameStats last;
     double baseline_sum = 0, draw_sum = 0;
     for (std::uint32_t f = 0; f < frames; ++f) {
-        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), mesh.bounds(),
-                                            context.depth_bounds(mesh.bounds()), renderer->origin(), aspect, f);
+        const CameraState cam = setup->frame_camera(f, frames);
         renderer->set_moving(frames > 1 && f + 1 < frames);
         PTVK_TRY(last, renderer->render(cam));
         auto fj = frame_json(last, mesh.tet_count());

@@ -1,0 +1,74 @@
+#include "run/RenderSetup.hpp"
+
+namespace ptvk {
+
+RenderSetup::~RenderSetup() = default;
+
+Result<std::unique_ptr<RenderSetup>> RenderSetup::load(const std::filesystem::path& scene_file,
+                                                       const SceneLoadOptions& scene_opts,
+                                                       const vk::DeviceOptions& device_opts) {
+    PTVK_TRY(Scene scene, load_scene(scene_file, scene_opts));
+    return create(std::move(scene), std::nullopt, device_opts);
+}
+
+Result<std::unique_ptr<RenderSetup>> RenderSetup::create(Scene scene, std::optional<TetMesh> mesh,
+                                                         const vk::DeviceOptions& device_opts) {
+    PTVK_TRY(std::unique_ptr<RenderSetup> s, prepare(std::move(scene), std::move(mesh)));
+    PTVK_CHECK_OK(s->start(device_opts));
+    return s;
+}
+
+Result<std::unique_ptr<RenderSetup>> RenderSetup::prepare(Scene scene, std::optional<TetMesh> mesh) {
+    std::unique_ptr<RenderSetup> s(new RenderSetup());
+    s->scene_ = std::move(scene);
+    if (mesh) {
+        PTVK_CHECK_OK(mesh->validate("the mesh given"));
+        s->mesh_ = std::move(*mesh);
+    } else {
+        PTVK_TRY(s->mesh_, load_scene_mesh(s->scene_.mesh));
+    }
+    // A glTF context: opaque geometry, a camera, its animation (none are
+    // loaded or built for a scene without one). Mesh and context errors come
+    // before any device is made.
+    PTVK_TRY(s->context_, load_scene_context(s->scene_));
+    return s;
+}
+
+Result<void> RenderSetup::start(const vk::DeviceOptions& device_opts) {
+    PTVK_TRY(device_, vk::Device::create(device_opts));
+    PTVK_TRY(renderer_, PtRenderer::create(*device_, mesh_, scene_, context_.opaque()));
+    return success();
+}
+
+CameraState RenderSetup::frame_camera(std::uint32_t f, std::uint32_t n) const {
+    return make_camera(context_.camera_for_frame(scene_.camera, f, n), mesh_.bounds(),
+                       context_.depth_bounds(mesh_.bounds()), origin(), aspect(), f);
+}
+
+CameraState RenderSetup::camera(const CameraDesc& desc, std::uint32_t frame) const {
+    return make_camera(desc, mesh_.bounds(), context_.depth_bounds(mesh_.bounds()), origin(), aspect(), frame);
+}
+
+CameraState RenderSetup::orbit_camera(double degrees) const {
+    // make_camera turns view k of an orbit of N frames by degrees * k / N,
+    // so view 1 of a one-frame orbit of `degrees` is the turn asked for.
+    CameraDesc d = scene_.camera;
+    d.orbit.frames = 1;
+    d.orbit.degrees = degrees;
+    return camera(d, degrees == 0.0 ? 0u : 1u);
+}
+
+Result<void> RenderSetup::set_transfer_function(const TransferFunction& tf) {
+    PTVK_CHECK_OK(renderer_->set_transfer_function(tf));
+    scene_.tf = tf;
+    return success();
+}
+
+Result<RgbaImage> RenderSetup::reference(const CameraState& camera, ReferenceOptions opt) const {
+    opt.width = scene_.image.width;
+    opt.height = scene_.image.height;
+    opt.opaque = context_.opaque();
+    return render_reference(mesh_, scene_.tf.resolved_for(mesh_.scalar_range()), camera, origin(), opt);
+}
+
+}  // namespace ptvk
