@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages ptvk needs (as root, or with sudo), then
-# configures and builds the Release tree in build/. Idempotent: when every
-# package is present it skips apt entirely, and ninja rebuilds only what
-# changed.
+# Installs the Debian 12 packages ptvk needs (as root, or with sudo), makes
+# the project's Python virtual environment (.venv: Debian's Python 3.11 and
+# the PyPI packages the module builds and is tested with), configures and
+# builds the Release tree in build/ (the ptvk binary, the tests and the
+# Python module ptvk._core), and installs the module into .venv. Idempotent:
+# when every package is present it skips apt entirely, pip finds its
+# packages already there, and ninja rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,6 +17,7 @@ PACKAGES=(
   xvfb xauth cmake ninja-build g++ pkg-config
   clang libclang-rt-14-dev
   python3-matplotlib python3-numpy imagemagick
+  python3-venv python3-dev ccache
 )
 
 missing=()
@@ -28,8 +32,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# The Python module's environment (Debian's system Python refuses global
+# installs): build tools for the module, numpy, and what its tests and
+# examples use (pytest, matplotlib, meshio, pyvista), from PyPI.
+VENV=$(realpath -m "${PTVK_VENV:-.venv}")
+[ -x "$VENV/bin/python" ] || /usr/bin/python3 -m venv "$VENV"
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check \
+  nanobind scikit-build-core numpy pytest matplotlib meshio pyvista
+
 BUILD_DIR=${PTVK_BUILD_DIR:-build}
 EXTRA=()
 [ "${CI:-}" = "true" ] && EXTRA+=(-DPTVK_WERROR=ON)
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${EXTRA[@]}" > /dev/null
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPTVK_PYTHON=ON \
+  -DPython_EXECUTABLE="$VENV/bin/python" "${EXTRA[@]}" > /dev/null
 cmake --build "$BUILD_DIR"
+# `pip install .` into the environment, reusing that build folder (nothing
+# is compiled again; pyproject.toml builds only the module's target).
+CMAKE_GENERATOR=Ninja "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
+  --no-deps -Cbuild-dir="$BUILD_DIR" .

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the Release suite with the validation
-# layer on, the Vulkan tests again under synchronization validation, the
+# layer on, the Python module's pytest suite in the project's environment,
+# the Vulkan tests again under synchronization validation, the
 # whole suite under ASan/UBSan, and each loader's fuzz target for a bounded
 # time on its seed corpus. `.ci/run` calls this.
 set -euo pipefail
@@ -13,6 +14,9 @@ JOBS=$(nproc)
 
 echo "== Release tests (validation layer on)"
 ctest --test-dir build --output-on-failure -j "$JOBS"
+
+echo "== Python module tests (pytest, validation layer on)"
+PTVK_BIN="$PWD/build/ptvk" PTVK_VALIDATION=1 "${PTVK_VENV:-.venv}/bin/python" -m pytest -q -p no:cacheprovider python/tests
 
 echo "== Vulkan tests under synchronization validation"
 PTVK_SYNC_VALIDATION=1 ctest --test-dir build --output-on-failure -j "$JOBS" -R "Vk|Slab|SingleTet|Golden|cli_render"
