@@ -49,4 +49,4 @@ cmake --build "$BUILD_DIR"
 # `pip install .` into the environment, reusing that build folder (nothing
 # is compiled again; pyproject.toml builds only the module's target).
 CMAKE_GENERATOR=Ninja "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
-  --no-deps -Cbuild-dir="$BUILD_DIR" .
+  --no-deps --config-settings=build-dir="$BUILD_DIR" .

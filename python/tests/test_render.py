@@ -7,7 +7,7 @@ import threading
 import numpy as np
 import pytest
 
-from conftest import TWO_TET_POINTS, TWO_TET_SCALAR, TWO_TETS, ptvk, small_scene, write_two_tets_vtk
+from conftest import ROOT, TWO_TET_POINTS, TWO_TET_SCALAR, TWO_TETS, ptvk, small_scene, write_two_tets_vtk
 
 
 def test_render_equals_ptvk_render_bit_for_bit(scene_file, tmp_path, cli):
@@ -169,3 +169,15 @@ def test_bench_rows_match_python_metrics(tmp_path, scene_dict, cli, monkeypatch)
     assert row["srgb.max_abs"] == pytest.approx(m["srgb"]["max_abs"], rel=1e-9)
     nested = ptvk.load_bench(tmp_path / "out" / "results.json", flat=False)
     assert nested[0]["linear"]["rmse"] == row["linear.rmse"]
+
+
+def test_gltf_camera_animation_frames_equal_the_cli(tmp_path, cli):
+    scene = ROOT / "tests" / "data" / "scenes" / "context_anim.json"
+    out = tmp_path / "anim.exr"
+    cli("render", scene, "-o", out, "-q", "--frames", "5")
+    r = ptvk.Renderer(scene)
+    assert r.frames == 3  # one per keyframe unless asked
+    last = r.render(frame=4, frames=5)
+    assert last.stats["camera"]["eye"] == pytest.approx([1, 0.5, 2.5])
+    assert np.array_equal(last.rgba, ptvk.read_exr(out).rgba)
+    assert np.array_equal(r.render(frame=0).rgba, r.render(frame=0, frames=5).rgba)
