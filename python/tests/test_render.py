@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -117,16 +118,23 @@ def test_reference_and_metrics(scene_dict):
     assert fc.rgba.shape == img.rgba.shape and (fc.rgba[..., 3] == 1).all()
 
 
-def test_the_gil_is_released_while_the_reference_runs(scene_dict):
+def test_the_gil_is_released_while_the_reference_runs():
     r = ptvk.Renderer(small_scene(cells=(6, 6, 6), width=96, height=96))
-    ticks = 0
+    t0 = time.perf_counter()
+    r.reference(supersample=4, threads=1)
+    alone = time.perf_counter() - t0
+    assert alone > 0.05, "the call must be long enough for the check to mean something"
     t = threading.Thread(target=lambda: r.reference(supersample=4, threads=1))
+    last, gaps = time.perf_counter(), []
     t.start()
     while t.is_alive():
-        ticks += 1
+        now = time.perf_counter()
+        gaps.append(now - last)
+        last = now
     t.join()
-    # With the GIL held for the whole call, this loop could not run meanwhile.
-    assert ticks > 10000, ticks
+    # Holding the GIL for the whole call would stall this loop for about
+    # `alone`; released, it runs on (stalls of a switch interval, 5 ms).
+    assert max(gaps) < alone / 2, (max(gaps), alone)
 
 
 def test_scene_errors_are_valueerror_with_the_cli_message(tmp_path, scene_dict, cli):
