@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import os
 import pathlib
-import shutil
 import subprocess
 
 import numpy as np
@@ -94,8 +93,18 @@ def have(module: str) -> bool:
     try:
         __import__(module)
         return True
-    except ImportError:
+    except ImportError as e:
+        _IMPORT_ERRORS[module] = str(e)
         return False
 
 
-__all__ = ["ROOT", "small_scene", "ptvk", "shutil", "write_two_tets_vtk", "have"]
+_IMPORT_ERRORS: dict[str, str] = {}
+
+
+def missing(module: str) -> str:
+    """The skip reason for an optional package: not installed, or why it failed to import."""
+    why = _IMPORT_ERRORS.get(module, "not installed")
+    return f"{module} is unavailable ({why}); pip install {module}"
+
+
+__all__ = ["ROOT", "small_scene", "ptvk", "write_two_tets_vtk", "have", "missing"]

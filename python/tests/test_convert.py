@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import have, ptvk
+from conftest import have, missing, ptvk
 
 # A hex with a pyramid on top, a wedge beside it and a tet below (VTK order).
 POINTS = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1],
@@ -29,7 +29,7 @@ def total_volume(m):
     return np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))).sum() / 6
 
 
-@pytest.mark.skipif(not have("pyvista"), reason="pyvista is not installed (pip install pyvista)")
+@pytest.mark.skipif(not have("pyvista"), reason=missing("pyvista"))
 def test_pyvista_grid_equals_ptvk_loading_the_vtu_pyvista_writes(tmp_path):
     import pyvista as pv
 
@@ -52,7 +52,7 @@ def test_pyvista_grid_equals_ptvk_loading_the_vtu_pyvista_writes(tmp_path):
     assert ptvk.Mesh.of(grid).tet_count == converted.tet_count
 
 
-@pytest.mark.skipif(not have("meshio"), reason="meshio is not installed (pip install meshio)")
+@pytest.mark.skipif(not have("meshio"), reason=missing("meshio"))
 def test_meshio_mesh_equals_ptvk_loading_the_vtu_meshio_writes(tmp_path):
     import meshio
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import have, ptvk
+from conftest import have, missing, ptvk
 
 PRESETS = [
     {"Name": "A", "ColorSpace": "RGB", "RGBPoints": [0.0, 0, 0, 0, 1.0, 1, 1, 1]},
@@ -64,7 +64,7 @@ def test_a_paraview_preset_renders(scene_dict):
     assert img.any() and not np.array_equal(img, base)
 
 
-@pytest.mark.skipif(not have("matplotlib"), reason="matplotlib is not installed (pip install matplotlib)")
+@pytest.mark.skipif(not have("matplotlib"), reason=missing("matplotlib"))
 def test_matplotlib_colormap_with_an_extinction_curve(scene_dict):
     import matplotlib
 
