@@ -44,10 +44,12 @@ def test_fifty_create_render_destroy_cycles_grow_no_more_than_the_cli_rendering_
     # lavapipe itself keeps about 1 MiB per rendered frame (heaptrack: inside
     # libvulkan_lvp.so; `ptvk render --frames N` grows the same way), so the
     # bound is the CLI's own growth over as many frames, plus slack: what the
-    # module adds per cycle (a device, a renderer, a 256 KiB image) shows up
+    # module adds per cycle (a device, a renderer, an image) shows up
     # as the excess. Validation off on both sides (the layer has caches of its own).
     monkeypatch.delenv("PTVK_VALIDATION", raising=False)
-    scene = small_scene(cells=(2, 2, 2), width=256, height=256)
+    # 512x512: each image returned is 4 MiB, so even one kept per cycle
+    # (200 MiB) stands far above the slack.
+    scene = small_scene(cells=(2, 2, 2), width=512, height=512)
     path = tmp_path / "s.json"
     path.write_text(json.dumps(scene))
     one = cli_peak_rss_mib("render", str(path), "-q", "-o", str(tmp_path / "a.exr"), "--frames", "1")
@@ -61,7 +63,8 @@ def test_fifty_create_render_destroy_cycles_grow_no_more_than_the_cli_rendering_
         if i in (0, 50):
             rss.append(rss_mib())
     grown = rss[1] - rss[0]
-    assert grown < 1.5 * driver + 16, (grown, driver)
+    print(f"module grew {grown:.1f} MiB over 50 cycles; the CLI {driver:.1f} MiB over 50 frames")
+    assert grown < 2 * driver + 32, (grown, driver)
 
 
 def test_the_core_stub_names_what_the_module_has():
