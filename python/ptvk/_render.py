@@ -32,7 +32,8 @@ class Renderer:
     pipelines), then ``render()`` any number of cameras.
 
     ``scene`` is a scene file or a dict with exactly the scene file's keys
-    and strictness. ``overrides`` (``{"render.colouring": "average"}``) and
+    and strictness (a dict's relative paths resolve against the current
+    directory, then the data roots). ``overrides`` (``{"render.colouring": "average"}``) and
     keyword arguments with ``__`` for the dots (``render__colouring=...``)
     are ``--set``. ``mesh`` (a :class:`Mesh`, a path, a pyvista or meshio
     mesh) replaces the scene's mesh; ``tf`` (a :class:`TransferFunction` or
