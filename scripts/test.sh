@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the Release suite with the validation
-# layer on, the Vulkan tests again under synchronization validation, the
+# layer on, the Python module's pytest suite in the project's environment,
+# the Vulkan tests again under synchronization validation, the
 # whole suite under ASan/UBSan, and each loader's fuzz target for a bounded
 # time on its seed corpus. `.ci/run` calls this.
 set -euo pipefail
@@ -15,6 +16,9 @@ BUILD_DIR=${PTVK_BUILD_DIR:-build}
 
 echo "== Release tests (validation layer on)"
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+
+echo "== Python module tests (pytest, validation layer on)"
+PTVK_BIN="$(realpath "$BUILD_DIR")/ptvk" PTVK_VALIDATION=1 "${PTVK_VENV:-.venv}/bin/python" -m pytest -q -p no:cacheprovider python/tests
 
 echo "== Vulkan tests under synchronization validation"
 # Every test labelled vulkan (tests/CMakeLists.txt): the device unit tests,

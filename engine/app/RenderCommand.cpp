@@ -6,8 +6,7 @@
 #include "render/HalfFloatDrift.hpp"
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
-#include "scene/Camera.hpp"
-#include "scene/SceneContext.hpp"
+#include "run/RenderSetup.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -34,33 +33,27 @@ std::filesystem::path series_frame_path(const std::filesystem::path& out, std::u
 }
 
 Result<int> run_render(const CommonArgs& a) {
-    PTVK_TRY(Scene scene, load_scene(a.positional[0], scene_options(a)));
-    if (extra_flag(a, "--baseline")) scene.render.raster_baseline = true;
+    SceneLoadOptions scene_opts = scene_options(a);
+    if (extra_flag(a, "--baseline")) scene_opts.overrides.push_back("render.raster_baseline=true");
+    // Scene, mesh, glTF context, device and renderer: the same setup the
+    // Python module uses (engine/run/RenderSetup.hpp).
+    PTVK_TRY(auto setup, RenderSetup::load(a.positional[0], scene_opts, device_options(a)));
+    const Scene& scene = setup->scene();
+    vk::Device* device = &setup->device();
     std::filesystem::path out = !a.output.empty() ? std::filesystem::path(a.output)
                                 : !scene.output.image.empty() ? scene.output.image
                                                               : std::filesystem::path("ptvk_render.exr");
     std::filesystem::path report = scene.output.report.empty() || !a.output.empty()
                                        ? std::filesystem::path(out).replace_extension(".report.json")
                                        : scene.output.report;
-    MeshSourceInfo source_info;
-    PTVK_TRY(TetMesh mesh, load_render_mesh(scene, &source_info));
-    // A glTF context: opaque geometry, a camera, its animation (none are
-    // loaded or built for a scene without one).
-    PTVK_TRY(const SceneContext context, load_scene_context(scene));
-    PTVK_TRY(auto device, vk::Device::create(device_options(a)));
-    PTVK_TRY(auto renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
-    const double aspect = double(scene.image.width) / double(scene.image.height);
     // A .pvd time series with no orbit and no animation: the frames step
-    // through the time steps (one per step unless --frames says otherwise).
-    const bool time_series = !source_info.times.empty() && scene.camera.orbit.frames == 0 && context.keyframes() == 0;
-    const std::size_t steps = source_info.times.size();
-    std::size_t loaded_step = source_info.time_index;
-    // The camera frames the first step loaded for the whole series, so it
-    // stays still while the data moves.
-    const Bounds view_bounds = mesh.bounds();
+    // through the time steps (one per step unless --frames says otherwise);
+    // the camera frames the first step loaded, so it stays still while the
+    // data moves.
+    const bool time_series = setup->steps_through_time();
+    const std::size_t steps = setup->source_info().times.size();
     // An animation gives one frame per keyframe unless --frames says otherwise.
-    const std::string default_frames =
-        time_series ? std::to_string(steps) : std::to_string(std::max(1u, context.keyframes()));
+    const std::string default_frames = time_series ? std::to_string(steps) : std::to_string(setup->default_frames());
     const auto frames_arg = parse_int(extra_value(a, "--frames", default_frames));
     if (!frames_arg || *frames_arg < 1 || *frames_arg > 100000)
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
@@ -73,27 +66,19 @@ Result<int> run_render(const CommonArgs& a) {
     for (std::uint32_t f = 0; f < frames; ++f) {
         if (time_series && frames > 1) {
             const std::size_t step = time_series_step(f, frames, steps);
-            if (step != loaded_step) {
-                Scene step_scene = scene;
-                step_scene.mesh.options.time_step = static_cast<std::int64_t>(step);
-                step_scene.mesh.options.time.reset();
-                PTVK_TRY(mesh, load_render_mesh(step_scene));
-                renderer.reset();
-                PTVK_TRY(renderer, PtRenderer::create(*device, mesh, scene, context.opaque()));
-                loaded_step = step;
-            }
+            if (step != setup->source_info().time_index) PTVK_CHECK_OK(setup->load_time_step(step));
         }
-        const Bounds bounds = time_series ? view_bounds : mesh.bounds();
-        const CameraState cam = make_camera(context.camera_for_frame(scene.camera, f, frames), bounds,
-                                            context.depth_bounds(bounds), renderer->origin(), aspect, f);
+        PtRenderer* renderer = &setup->renderer();
+        const TetMesh& mesh = setup->mesh();
+        const CameraState cam = setup->frame_camera(f, frames);
         // Every step of a series is a picture of its own: no moving-camera shortcuts.
         renderer->set_moving(!time_series && frames > 1 && f + 1 < frames);
         last_cam = cam;
         PTVK_TRY(last, renderer->render(cam));
         auto fj = frame_json(last, mesh.tet_count());
         if (time_series) {
-            fj["time_step"] = loaded_step;
-            fj["time"] = source_info.times[loaded_step];
+            fj["time_step"] = setup->source_info().time_index;
+            fj["time"] = setup->source_info().times[setup->source_info().time_index];
         }
         const glm::dvec3 eye = cam.eye + renderer->origin(), at = cam.target + renderer->origin();
         fj["camera"] = {{"eye", {eye.x, eye.y, eye.z}}, {"target", {at.x, at.y, at.z}}};
@@ -119,6 +104,8 @@ Result<int> run_render(const CommonArgs& a) {
         frames_json.push_back(fj);
     }
     // read_image consumes the frame, so a series keeps its last one.
+    PtRenderer* renderer = &setup->renderer();
+    const TetMesh& mesh = setup->mesh();
     std::vector<float> pixels = std::move(series_pixels);
     if (pixels.empty()) {
         PTVK_TRY(pixels, renderer->read_image());
