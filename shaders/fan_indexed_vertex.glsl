@@ -21,16 +21,7 @@
 layout(set = 0, binding = BIND_THICK, rgba32f) readonly uniform image2D thick_clip;
 layout(set = 0, binding = BIND_THICK_RAY, rgba32f) readonly uniform image2D thick_ray;
 
-layout(location = 0) out vec4 v_ray;           // (sf, sb * r, A, r), see fan_vertex.glsl
-layout(location = 1) flat out uint v_near_tet;  // class 5: the tet to ray-cast, else PT_NO_NEAR_TET
-layout(constant_id = 0) const bool NEAR_PATH = false;  // see fan_common.glsl
-#if PT_CAPTURE
-// Raster-only baseline (benchmarks): every vertex id's clip position, so the
-// same index stream can be redrawn with trivial shaders.
-layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 captured[]; };
-#endif
-
-#include "near_plane_corner.glsl"
+#include "fan_vertex_outputs.glsl"
 
 void main() {
     const uint id = uint(gl_VertexIndex);

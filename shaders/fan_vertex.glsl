@@ -35,16 +35,7 @@
 layout(set = 0, binding = BIND_GEOM, rgba32f) readonly uniform image2D geom_image;
 layout(std430, set = 0, binding = BIND_ORDER) readonly buffer Order { uint order[]; };
 
-layout(location = 0) out vec4 v_ray;             // (sf, sb * r, A, r), see above
-layout(location = 1) flat out uint v_near_tet;    // class 5: the tet to ray-cast, else PT_NO_NEAR_TET
-layout(constant_id = 0) const bool NEAR_PATH = false;  // see fan_common.glsl
-#if PT_CAPTURE
-// Raster-only baseline (benchmarks): record every fan vertex's clip position
-// so the same triangles can be redrawn with trivial shaders.
-layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 captured[]; };
-#endif
-
-#include "near_plane_corner.glsl"
+#include "fan_vertex_outputs.glsl"
 
 void main() {
     const uint vid = uint(gl_VertexIndex);

@@ -1,5 +1,5 @@
 // The near-plane path's vertices, shared by the fan draws' vertex stages
-// (fan_vertex.glsl, fan_indexed.vert), which declare the outputs v_ray and
+// through fan_vertex_outputs.glsl, which declares the outputs v_ray and
 // v_near_tet before including this file.
 // Class 5 (a vertex in front of the near plane): slot 0..3 is a corner of
 // the screen rectangle bounding the tet's part beyond the near plane, placed

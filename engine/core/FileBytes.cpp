@@ -1,5 +1,7 @@
 #include "core/FileBytes.hpp"
 
+#include <cctype>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -20,6 +22,19 @@ Result<std::string> read_file_bytes(const std::filesystem::path& path) {
     data.resize(static_cast<std::size_t>(size));
     if (size > 0 && !in.read(data.data(), size)) return Error::in_file(path.string(), "read failed");
     return data;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+    std::string e = path.extension().string();
+    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+int hex_digit_value(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
 }
 
 }  // namespace ptvk

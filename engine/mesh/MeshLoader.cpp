@@ -7,17 +7,10 @@
 
 namespace ptvk {
 
-namespace {
-std::string lower_ext(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e;
-}
-}  // namespace
 
 Result<TetMesh> load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& opts, MeshSourceInfo* info) {
     const std::string name = path.string();
-    const std::string ext = lower_ext(path);
+    const std::string ext = lower_extension(path);
     PTVK_TRY(std::string data, read_file_bytes(path));
     if (ext == ".off") return parse_off(name, data, opts);
     if (ext == ".inp") return parse_ucd(name, data, opts);

@@ -1,5 +1,7 @@
 #include "mesh/VtkLegacyScanner.hpp"
 
+#include "core/FileBytes.hpp"
+
 namespace ptvk::legacy_vtk {
 
 std::optional<LegacyType> parse_legacy_type(std::string_view s) {
@@ -32,12 +34,7 @@ std::optional<LegacyType> parse_legacy_type(std::string_view s) {
 }
 
 std::string decode_array_name(std::string_view s) {
-    auto hex = [](char c) -> int {
-        if (c >= '0' && c <= '9') return c - '0';
-        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-        return -1;
-    };
+    const auto hex = hex_digit_value;
     std::string out;
     out.reserve(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -6,8 +6,42 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 namespace ptvk::legacy_vtk {
+
+namespace {
+
+// The ASCII half of read_doubles and read_ints: `count` whitespace-separated
+// tokens, each parsed as T (parse_double / parse_int) and then checked by
+// `check(token, index, value)`.
+template <class T, class Check>
+Result<std::vector<T>> read_ascii_values(Scanner& s, std::uint64_t count, std::string_view what, const char* kind,
+                                         Check check) {
+    // A number and its separator take at least two bytes.
+    if (count > (s.remaining() + 1) / 2)
+        return s.error(std::string(what) + ": header declares " + std::to_string(count) + " values, but only " +
+                       std::to_string(s.remaining()) + " bytes remain");
+    std::vector<T> out(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        auto tok = s.token();
+        if (tok.empty())
+            return s.error("unexpected end of file after " + std::to_string(i) + " of " + std::to_string(count) + " " +
+                           std::string(what) + " values");
+        std::optional<T> v;
+        if constexpr (std::is_same_v<T, double>) v = parse_double(tok);
+        else v = parse_int(tok);
+        if (!v)
+            return s.error("expected " + std::string(kind) + " for " + std::string(what) + " value " +
+                           std::to_string(i) + ", got " + quote(tok));
+        PTVK_CHECK_OK(check(tok, i, *v));
+        out[i] = *v;
+    }
+    return out;
+}
+
+}  // namespace
 
 Result<LegacyType> LegacyParser::read_type() {
     auto tok = s_.token();
@@ -57,25 +91,12 @@ Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, cons
         s_.advance_binary(count * size);
         return out;
     }
-    // A number and its separator take at least two bytes.
-    if (count > (s_.remaining() + 1) / 2)
-        return s_.error(std::string(what) + ": header declares " + std::to_string(count) + " values, but only " +
-                        std::to_string(s_.remaining()) + " bytes remain");
-    out.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        auto tok = s_.token();
-        if (tok.empty())
-            return s_.error("unexpected end of file after " + std::to_string(i) + " of " + std::to_string(count) +
-                            " " + std::string(what) + " values");
-        auto v = parse_double(tok);
-        if (!v)
-            return s_.error("expected a number for " + std::string(what) + " value " + std::to_string(i) + ", got " +
-                            quote(tok));
-        if (finite && !std::isfinite(*v))
+    return read_ascii_values<double>(s_, count, what, "a number", [&](std::string_view tok, std::size_t i,
+                                                                    double v) -> Result<void> {
+        if (finite && !std::isfinite(v))
             return s_.error(std::string(what) + " value " + std::to_string(i) + " is not finite (" + quote(tok) + ")");
-        out[i] = *v;
-    }
-    return out;
+        return success();
+    });
 }
 
 Result<std::vector<std::int64_t>> LegacyParser::read_ints(std::uint64_t count, const LegacyType& t,
@@ -94,22 +115,8 @@ Result<std::vector<std::int64_t>> LegacyParser::read_ints(std::uint64_t count, c
         s_.advance_binary(count * size);
         return out;
     }
-    if (count > (s_.remaining() + 1) / 2)
-        return s_.error(std::string(what) + ": header declares " + std::to_string(count) + " values, but only " +
-                        std::to_string(s_.remaining()) + " bytes remain");
-    out.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        auto tok = s_.token();
-        if (tok.empty())
-            return s_.error("unexpected end of file after " + std::to_string(i) + " of " + std::to_string(count) +
-                            " " + std::string(what) + " values");
-        auto v = parse_int(tok);
-        if (!v)
-            return s_.error("expected an integer for " + std::string(what) + " value " + std::to_string(i) +
-                            ", got " + quote(tok));
-        out[i] = *v;
-    }
-    return out;
+    return read_ascii_values<std::int64_t>(s_, count, what, "an integer",
+                                           [](std::string_view, std::size_t, std::int64_t) { return success(); });
 }
 
 Result<void> LegacyParser::skip_values(std::uint64_t count, const LegacyType& t, std::string_view what) {

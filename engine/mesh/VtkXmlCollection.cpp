@@ -10,15 +10,6 @@
 
 namespace ptvk {
 
-namespace {
-
-std::string lower_ext(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e;
-}
-
-}  // namespace
 
 MeshLoadOptions member_options(const MeshLoadOptions& opts) {
     MeshLoadOptions m = opts;
@@ -46,7 +37,7 @@ Result<std::filesystem::path> resolve_member(const std::string& header, const Xm
 Result<CollectionMember> load_collection_member(const std::filesystem::path& path, const MeshLoadOptions& opts,
                                                 int depth) {
     CollectionMember m;
-    const std::string ext = lower_ext(path), name = path.string();
+    const std::string ext = lower_extension(path), name = path.string();
     if (ext == ".vtp" || ext == ".pvtp" || ext == ".vtt") {
         m.why_not = ext == ".vtt" ? "a table" : "polygonal data (surfaces, lines), not a volume";
         return m;

@@ -165,12 +165,7 @@ Result<GlbParts> parse_glb(std::string_view bytes, const std::string& name) {
 // The URI decoding TinyGLTF applies to buffer URIs (dlib::urldecode, which
 // also maps '+' to a space), so the file checked here is the file it opens.
 Result<std::string> decode_uri(const std::string& uri, const std::string& file, const std::string& element) {
-    auto hex = [](char c) -> int {
-        if (c >= '0' && c <= '9') return c - '0';
-        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-        return -1;
-    };
+    const auto hex = hex_digit_value;
     std::string out;
     for (std::size_t i = 0; i < uri.size(); ++i) {
         if (uri[i] == '+') {

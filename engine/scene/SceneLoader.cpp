@@ -151,12 +151,6 @@ struct Ctx {
     }
 };
 
-std::string lower_extension(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
 // mesh.blocks (.vtm: names and indices) and mesh.time_step / mesh.time
 // (.pvd), each valid only for its format.
 Result<void> read_collection_keys(ObjectReader& r, MeshSource& m) {
