@@ -63,7 +63,7 @@ print(f"  ms/frame {total:.1f} = classify {mean('classify_submit'):.1f} + readba
       f"sort {mean('sort'):.1f} + upload {mean('upload'):.1f} + draw {mean('draw_submit'):.1f}   "
       f"({tets / total / 1e3:.2f} M tets/s; frames {min(f['ms']['total'] for f in frames):.0f}.."
       f"{max(f['ms']['total'] for f in frames):.0f} ms)")
-print(f"  coverage {100 * cov:.1f}%; {last['draw_path']} draw, {j['memory']['bytes_per_tet']:.1f} device B/tet; "
+print(f"  coverage {100 * cov:.1f}%; {last.get('draw_path', 'pull')} draw, {j['memory']['bytes_per_tet']:.1f} device B/tet; "
       f"visible {last['visible']}, transparent {cls.get('transparent', 0)}, discarded {cls['discarded']}, "
       f"class 1..4 {cls['class1']}/{cls['class2']}/{cls['class3']}/{cls['class4']}, near plane {cls['near_plane']}")
 if os.path.exists(base):

@@ -32,8 +32,13 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPTVK_SANITIZE=ON "$
 cmake --build build-asan
 # Leak checking is left to the fuzz run: the Vulkan loader and Mesa keep
 # process-lifetime allocations that LeakSanitizer reports.
+# The whole stress suite (every case and its mutant, about 45 s in Release)
+# outlasts a test's 10 minutes under ASan; its runner, error model and
+# mutants get one group of cases there instead.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE stress
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  build-asan/ptvk stress --validate --filter sliver
 
 echo "== Fuzz targets (bounded)"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPTVK_FUZZ=ON \

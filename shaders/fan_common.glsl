@@ -26,6 +26,11 @@ layout(constant_id = 0) const bool NEAR_PATH = false;
 // and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped,
 // 8 = segments not cut at the far plane.
 layout(constant_id = 1) const uint MUTANT = 0u;
+// Compiled in only for the frames that need them (PtRenderer's draw
+// variants): the cut at a far plane that cuts the mesh, and the psi tail,
+// for a TF and mesh whose optical depth a + b can pass PSI_TAIL_DEPTH.
+layout(constant_id = 2) const bool FAR_CUT = true;
+layout(constant_id = 3) const bool PSI_TAIL = true;
 layout(location = 0) out vec4 out_color;
 
 // 1 - exp(-x) for x >= 0 without cancellation: in float, 1 - exp(-x) is 0
@@ -56,7 +61,7 @@ vec4 tf_lookup(float s) {
 const float PSI_TAIL_DEPTH = 40.0;
 float psi_lookup(float a, float b) {
     float k = 1.0;
-    if ((MUTANT & 1u) == 0u && a + b > PSI_TAIL_DEPTH) {
+    if (PSI_TAIL && (MUTANT & 1u) == 0u && a + b > PSI_TAIL_DEPTH) {
         k = PSI_TAIL_DEPTH / (a + sqrt(a * a + PSI_TAIL_DEPTH * (b - a)));
         const float ka = k * a;
         b = ka + k * k * (b - a);
@@ -79,16 +84,17 @@ float psi_lookup(float a, float b) {
 // below 4.2e-8 relative, one_minus_exp).
 vec2 segment_weights(float a, float b) {
     const float q = 0.5 * (a + b);
+    // One exp for both paths: llvmpipe runs both sides of the branch.
+    const float zeta = exp(-q);
     if ((MUTANT & 2u) == 0u && q < 1e-2) {
         const float d = b - a;
         const float i1 = a * 0.5 + d * (1.0 / 6.0);
         const float i2 = a * a * (1.0 / 3.0) + a * d * 0.25 + d * d * 0.05;
         const float i3 = a * a * a * 0.25 + a * a * d * 0.3 + a * d * d * 0.125 + d * d * d * (1.0 / 56.0);
         const float front = i1 - 0.5 * i2 + i3 * (1.0 / 6.0);
-        const float alpha = one_minus_exp(q);
+        const float alpha = q * (1.0 - q * (0.5 - q * (1.0 / 6.0)));  // one_minus_exp's series
         return vec2(front, max(alpha - front, 0.0));
     }
-    const float zeta = exp(-q);
     const float psi = psi_lookup(a, b);
     return vec2(1.0 - psi, psi - zeta);
 }
@@ -203,7 +209,7 @@ void main() {
     // The far plane cuts the segment as the reference's rays stop there
     // (the rasteriser already drops front surfaces beyond it); front, back
     // and plane are on one ray, so length and scalar are linear in depth.
-    if ((MUTANT & 8u) == 0u && z_front + dz > frame.clip_planes.y) {
+    if (FAR_CUT && (MUTANT & 8u) == 0u && z_front + dz > frame.clip_planes.y) {
         if (z_front >= frame.clip_planes.y) discard;
         const float u = (frame.clip_planes.y - z_front) / dz;
         l *= u;

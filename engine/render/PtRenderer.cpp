@@ -63,7 +63,7 @@ struct PtRenderer::Impl {
     std::vector<vk::Binding> bindings;
     std::unique_ptr<vk::DescriptorSet> set;
     vk::PipelineLayout layout;
-    vk::Pipeline classify_pipeline, draw_pipeline;
+    vk::Pipeline classify_pipeline;
     std::unique_ptr<vk::CommandPool> pool;
     VkCommandBuffer cmd_classify = VK_NULL_HANDLE, cmd_draw = VK_NULL_HANDLE;
     std::unique_ptr<vk::TimestampQueries> queries;
@@ -114,9 +114,19 @@ struct PtRenderer::Impl {
     Result<void> build(const TetMesh& mesh, const GltfScene* context);
     Result<void> upload_image(vk::Image& image, const void* data, VkDeviceSize bytes, VkImageLayout final_layout);
     Result<void> upload_tf(const TransferFunction& tf);
-    Result<vk::Pipeline> make_draw_pipeline(bool near_path);
-    // Built on the first frame that has class-5 (near-plane) tets.
-    vk::Pipeline draw_near_pipeline;
+    // The fan draw's pipeline variants, built on first use: what a frame
+    // does not need is compiled out (llvmpipe runs every branch of a
+    // fragment shader under a mask, so a feature left in costs every
+    // fragment). Bits: kNearPath (the frame has class-5 tets), kFarCut (the
+    // far plane cuts the mesh), kPsiTail (a + b can pass the psi table's
+    // accurate range: 2 tau_max diag > PSI_TAIL_DEPTH).
+    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4;
+    std::array<vk::Pipeline, 8> draw_variants;
+    Result<VkPipeline> draw_pipeline_for(std::uint32_t variant);
+    Result<vk::Pipeline> make_draw_pipeline(std::uint32_t variant);
+    std::uint32_t frame_variant(const CameraState& cam, std::uint32_t near_tets) const;
+    Bounds local_bounds;        // the mesh bounds, recentred
+    float tf_max_tau = 0.0f;    // the largest TF texel tau, without the opacity scale
     // Raster-only baseline (benchmarks only).
     vk::Buffer capture;
     vk::Pipeline capture_pipeline, baseline_pipeline;
@@ -232,12 +242,34 @@ void PtRenderer::Impl::record_opaque(VkCommandBuffer cmd) {
                        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
-Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
+std::uint32_t PtRenderer::Impl::frame_variant(const CameraState& cam, std::uint32_t near_tets) const {
+    std::uint32_t v = near_tets > 0 ? kNearPath : 0u;
+    // The far plane cuts the mesh when a corner of its box lies beyond it.
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 x((c & 1) ? local_bounds.max.x : local_bounds.min.x, (c & 2) ? local_bounds.max.y : local_bounds.min.y,
+                           (c & 4) ? local_bounds.max.z : local_bounds.min.z);
+        if (-(cam.view * glm::dvec4(x, 1.0)).z >= cam.far_plane * (1.0 - 1e-6)) v |= kFarCut;
+    }
+    // No segment is longer than the box diagonal, so a + b <= 2 tau_max diag.
+    const double tau = double(tf_max_tau) * scene.tf.opacity_scale;
+    if (scene.render.colouring == Colouring::Preintegrated && 2.0 * tau * local_bounds.diagonal() > 40.0) v |= kPsiTail;
+    return v;
+}
+
+Result<VkPipeline> PtRenderer::Impl::draw_pipeline_for(std::uint32_t variant) {
+    if (!draw_variants[variant].handle()) {
+        PTVK_TRY(draw_variants[variant], make_draw_pipeline(variant));
+    }
+    return draw_variants[variant].handle();
+}
+
+Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(std::uint32_t variant) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
     const bool context = uses("opaque_depth");
+    const bool near_path = (variant & kNearPath) != 0;
     vk::GraphicsPipelineDesc d;
     d.name = std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (context ? "_context" : "") +
-             (near_path ? "_near" : "");
+             (near_path ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") + ((variant & kPsiTail) ? "_tail" : "");
     d.layout = layout;
     d.vertex_shader = indexed ? "fan_indexed.vert" : "fan.vert";
     d.fragment_shader = std::string(preint ? "fan_preint" : "fan_average") + (context ? "_context" : "") + ".frag";
@@ -246,7 +278,9 @@ Result<vk::Pipeline> PtRenderer::Impl::make_draw_pipeline(bool near_path) {
     // Constant 1 of the fragment stage: the stress-suite mutant bits (fan_common.glsl).
     const std::uint32_t mutant_bits = (mutant.psi_no_tail ? 1u : 0u) | (mutant.plain_float_exp ? 2u : 0u) |
                                       (mutant.near_path_off ? 4u : 0u) | (mutant.far_cut_off ? 8u : 0u);
-    d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits};
+    // Constants 2 and 3: the far-plane cut and the psi tail (fan_common.glsl).
+    d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits, (variant & kFarCut) ? 1u : 0u,
+                              (variant & kPsiTail) ? 1u : 0u};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format};
     d.premultiplied_blend = true;
@@ -296,6 +330,8 @@ Result<void> PtRenderer::Impl::upload_tf(const TransferFunction& tf_in) {
         if (set) set->write_buffer(sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tf_opaque);
     }
     tf_opaque.write(t.opaque_prefix.data(), runs_bytes);
+    tf_max_tau = 0.0f;
+    for (std::uint32_t i = 0; i < n; ++i) tf_max_tau = std::max(tf_max_tau, t.rgba[4 * i + 3]);
     scene.tf = tf_in;
     return upload_image(tf_texture, t.rgba.data(), t.rgba.size() * sizeof(float), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
@@ -657,7 +693,13 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                                    {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT});
         PTVK_TRY(classify_pipeline, vk::create_graphics_pipeline(*device, d));
     }
-    PTVK_TRY(draw_pipeline, make_draw_pipeline(false));
+    local_bounds = {mesh.bounds().min - origin, mesh.bounds().max - origin};
+    // The variant a frame with neither near-plane tets nor a far cut uses.
+    {
+        const double tau = double(tf_max_tau) * scene.tf.opacity_scale;
+        const bool tail = preint && 2.0 * tau * local_bounds.diagonal() > 40.0;
+        PTVK_TRY(draw_variants[tail ? kPsiTail : 0u], make_draw_pipeline(tail ? kPsiTail : 0u));
+    }
     if (opaque) {
         vk::GraphicsPipelineDesc d;
         d.name = "opaque_context";
@@ -867,9 +909,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
         PTVK_CHECK_OK(m.sort_on_cpu(st, f, draws));
     }
 
-    if (st.per_class[5] > 0 && !m.draw_near_pipeline.handle()) {
-        PTVK_TRY(m.draw_near_pipeline, m.make_draw_pipeline(true));
-    }
+    PTVK_TRY(VkPipeline fan_pipeline, m.draw_pipeline_for(m.frame_variant(cam, st.per_class[5])));
 
     // ---- last submit: draw the fans.
     cmd = m.cmd_draw;
@@ -883,7 +923,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     m.queries->write(cmd, 2, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     m.last_draws = draws;
     if (m.uses("opaque_depth")) m.record_opaque(cmd);
-    m.record_fan_draw(cmd, st.per_class[5] > 0 ? m.draw_near_pipeline.handle() : m.draw_pipeline.handle(), false);
+    m.record_fan_draw(cmd, fan_pipeline, false);
     m.queries->write(cmd, 3, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
     vk::end_commands(cmd);
     const double submit2 = vk::submit_and_wait(*m.device, cmd, m.fence);
