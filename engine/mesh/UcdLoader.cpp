@@ -79,8 +79,10 @@ Result<std::vector<DataField>> read_data_block(TextReader& r, std::uint64_t coun
         if (seen[index]) return r.error(k + " data for " + k + " id " + std::to_string(id) + " appears twice");
         seen[index] = 1;
         double* out = values.data() + static_cast<std::size_t>(index) * total;
+        // Data may hold NaN or Inf; only the selected scalar refuses them
+        // (finish_loaded_mesh, MeshLoadOptions::non_finite).
         for (std::uint64_t j = 0; j < total; ++j) {
-            PTVK_TRY(out[j], read_real(r, {kind, id, "data value", static_cast<std::int64_t>(j)}));
+            PTVK_TRY(out[j], read_real(r, {kind, id, "data value", static_cast<std::int64_t>(j)}, false));
         }
         PTVK_CHECK_OK(expect_end_of_line(r, {kind, id, "data"}));
     }

@@ -170,10 +170,31 @@ TEST(LoaderUcdErrors, UnsupportedCellTypesNameTheTypeAndLine) {
 TEST(LoaderUcdErrors, NonFiniteCoordinatesAndData) {
     std::string e = ucd_error("4 1 0 0 0\n1 0 0 0\n2 1 NaN 0\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 4\n");
     EXPECT_NE(e.find("bad.inp:3: node 2 y is not finite"), std::string::npos) << e;
+    // A non-finite value in the selected scalar names it and the first vertex.
     e = ucd_error("4 1 1 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 4\n1 1\ns,\n1 1\n2 2\n3 inf\n4 4\n");
-    EXPECT_NE(e.find("bad.inp:11: node 3 data value 0 is not finite"), std::string::npos) << e;
+    EXPECT_NE(e.find("bad.inp: the selected scalar 's' is not finite at vertex 2"), std::string::npos) << e;
     e = ucd_error("4 1 0 1 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 4\n1 1\nc,\n1 -inf\n");
-    EXPECT_NE(e.find("bad.inp:9:"), std::string::npos) << e;
+    EXPECT_NE(e.find("the selected scalar 'c' is not finite"), std::string::npos) << e;
+}
+
+TEST(LoaderUcd, NonFiniteDataOutsideTheSelectedScalarLoads) {
+    // Two node components; the NaN is in the one not selected.
+    const std::string text = "4 1 2 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 1 tet 1 2 3 4\n"
+                             "2 1 1\ngood,\nbad,\n1 1 1\n2 2 nan\n3 3 3\n4 4 4\n";
+    auto m = parse_ucd("two.inp", text);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_EQ(m->scalars[m->active_scalar].name, "good");
+    MeshLoadOptions o;
+    o.scalar = "bad";
+    auto bad = parse_ucd("two.inp", text, o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("the selected scalar 'bad' is not finite at vertex 1"), std::string::npos)
+        << bad.error().message;
+    // "drop" reaches UCD files too: the one tet touches the NaN vertex.
+    o.non_finite = MeshLoadOptions::NonFinite::Drop;
+    auto dropped = parse_ucd("two.inp", text, o);
+    ASSERT_FALSE(dropped.ok());
+    EXPECT_NE(dropped.error().message.find("none is left to render"), std::string::npos) << dropped.error().message;
 }
 
 TEST(LoaderUcdErrors, HeaderCountsLargerThanTheFile) {
