@@ -38,8 +38,9 @@ layout(location = 4) out uint out_case;
 // degeneracies of axis-aligned grids became class 1/2 slivers (CpuClassifier
 // uses the same formula; the stress suite's "edge-on grid off-centre, 4K").
 layout(constant_id = 0) const float ZERO_TOLERANCE = 1e-6;
-// Stress-suite mutant (PtMutant::zero_tolerance_s2), 0 in every normal
-// render: bit 1 = the S^2 term alone.
+// Stress-suite mutants (PtMutant), 0 in every normal render: bit 1 = the
+// zero test's S^2 term alone (zero_tolerance_s2); bit 2 = the thick segment
+// as the difference of its two absolute end points (thickness_from_positions).
 layout(constant_id = 1) const uint MUTANT = 0u;
 // Count tets per class with one atomic per subgroup and class instead of
 // one per tet (a hot spot: every fragment adds to the same 7 words), where
@@ -206,7 +207,8 @@ void main() {
             // from the origin); the scalars at both ends.
             const vec3 X0 = w0.x * A + w0.y * B + w0.z * C + w0.w * D;
             const vec4 dw = w1 - w0;
-            const vec3 dX = dw.x * (A - D) + dw.y * (B - D) + dw.z * (C - D);
+            const vec3 dX = (MUTANT & 2u) != 0u ? (w1.x * A + w1.y * B + w1.z * C + w1.w * D) - X0
+                                                : dw.x * (A - D) + dw.y * (B - D) + dw.z * (C - D);
             const float s0 = dot(w0, Sp), s1 = dot(w1, Sp);
             geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
             key = depth;

@@ -686,7 +686,9 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
                                      (di.subgroup_ops & VK_SUBGROUP_FEATURE_BALLOT_BIT);
         // Constants: 0 the zero tolerance, 1 the stress-suite mutant bits, 2
         // per-subgroup counting.
-        d.fragment_spec.values = {bits, mutant.zero_tolerance_s2 ? 1u : 0u, subgroup_counts ? 1u : 0u};
+        d.fragment_spec.values = {bits,
+                                  (mutant.zero_tolerance_s2 ? 1u : 0u) | (mutant.thickness_from_positions ? 2u : 0u),
+                                  subgroup_counts ? 1u : 0u};
         d.color_formats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT};
         if (indexed)
             d.color_formats.insert(d.color_formats.end(),

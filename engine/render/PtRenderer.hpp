@@ -63,6 +63,7 @@ struct PtMutant {
     bool reversed_sort = false;       // the order reversed: composited front to back
     bool zero_tolerance_s2 = false;   // classification zero test without its rounding term
     bool no_recentre = false;         // positions uploaded as float without recentring in double
+    bool thickness_from_positions = false;  // the thick segment as X1 - X0 of absolute positions (not differences)
 };
 
 class PtRenderer {

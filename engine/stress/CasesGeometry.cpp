@@ -37,6 +37,40 @@ void add_slivers(std::vector<StressCase>& out) {
         k.mutant = unrecentred_offset(1e3);
         out.push_back(std::move(k));
     }
+    {
+        // The same sliver 1000 units from the recentring origin along its
+        // thin axis (a discarded repeated-vertex tet moves the mesh centre),
+        // its heights exact in float (h = 2^-10 is 16 ulps of 1000), its
+        // projection a quad whose diagonals cross off their midpoints.
+        // The thick segment formed from vertex differences carries
+        // eps * E; taken as the difference of its two end points it would
+        // carry eps * 1000 (issue 15 gap 4), 6% of h.
+        StressCase k;
+        k.group = "thickness";
+        k.name = "sliver h=2^-10, 1e3 from the origin";
+        const double h = std::ldexp(1.0, -10), z = 1000.0;
+        k.make_mesh = [h, z] {
+            TetMesh m = single({glm::dvec3(0, 0, z), {1, 0, z}, {0.1, 1, z}, {0.9, 0.8, z + h}});
+            m.positions.push_back({0.5, 0.5, -z});
+            m.tets.push_back({4, 4, 4, 4});
+            m.scalars[0].values.push_back(m.scalars[0].values[0]);
+            return m;
+        };
+        const double tau = 0.7 / h;
+        k.scene = base_scene(Colouring::Average, flat_tf(kOrange, tau));
+        k.scene.camera.projection = Projection::Orthographic;
+        k.scene.camera.eye = glm::dvec3(0.55, 0.47, z + 1.2);
+        k.scene.camera.target = glm::dvec3(0.5, 0.5, z);
+        k.scene.camera.ortho_height = 1.6;
+        k.skip_silhouettes = true;
+        // As the sliver at the origin: rho = 2 eps E / h with E = 1.
+        const double rho = 2.0 * kFloatEps / h;
+        k.rel = 3 * kFloatEps;
+        k.abs = thickness_alpha_error(rho, 0.7);
+        k.why = "thickness from vertex differences: rho = 2 eps E/h (not eps |x|/h), times x e^-x (x <= 0.7)";
+        k.mutant = thickness_from_positions();
+        out.push_back(std::move(k));
+    }
 }
 
 void add_needle_and_cap(std::vector<StressCase>& out) {

@@ -34,6 +34,9 @@ StressMutant raw_scalars() {
 StressMutant near_path_off() {
     return renderer("near-plane path off", [](PtMutant& m) { m.near_path_off = true; });
 }
+StressMutant thickness_from_positions() {
+    return renderer("thickness from absolute positions", [](PtMutant& m) { m.thickness_from_positions = true; });
+}
 StressMutant far_cut_off() {
     return renderer("far plane not cut", [](PtMutant& m) { m.far_cut_off = true; });
 }
