@@ -32,19 +32,20 @@ std::uint32_t clamp_slabs(std::uint32_t slabs) { return std::clamp<std::uint32_t
 
 }  // namespace
 
-SortStats timed_sort(Sorter& s, std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<SortStats> timed_sort(Sorter& s, std::span<const float> keys, std::vector<std::uint32_t>& order) {
     const auto t0 = std::chrono::steady_clock::now();
-    s.sort(keys, order);
+    PTVK_CHECK_OK(s.sort(keys, order));
     const auto t1 = std::chrono::steady_clock::now();
-    return {std::chrono::duration<double, std::milli>(t1 - t0).count(), static_cast<std::uint32_t>(order.size())};
+    return SortStats{std::chrono::duration<double, std::milli>(t1 - t0).count(), static_cast<std::uint32_t>(order.size())};
 }
 
 // ---------------------------------------------------------------- identity
 
-void IdentitySorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> IdentitySorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     order.clear();
     for (std::size_t i = 0; i < keys.size(); ++i)
         if (!std::isnan(keys[i])) order.push_back(static_cast<std::uint32_t>(i));
+    return success();
 }
 
 // ---------------------------------------------------------------- bucket
@@ -57,7 +58,7 @@ std::uint32_t BucketSorter::bucket_index(float key, float min_key, float max_key
     return bucket_of(key, min_key, max_key, bucket_scale(min_key, max_key, slabs), slabs);
 }
 
-void BucketSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> BucketSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     // Pass 1: range of the finite visible keys (infinities would make the
     // slab width infinite; they are clamped to the end buckets instead).
     float lo = std::numeric_limits<float>::infinity();
@@ -96,6 +97,7 @@ void BucketSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>&
         if (std::isnan(k)) continue;
         order[offset[bucket_of(k, lo, hi, scale, slabs_)]++] = static_cast<std::uint32_t>(i);
     }
+    return success();
 }
 
 // ---------------------------------------------------------------- exact (merge sort)
@@ -130,7 +132,7 @@ void merge_desc(const Item* src, Item* dst, std::size_t lo, std::size_t mid, std
 
 }  // namespace
 
-void ExactSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> ExactSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     items_.clear();
     items_.reserve(keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i)
@@ -154,6 +156,7 @@ void ExactSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& 
     }
     order.resize(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = src[i].index;
+    return success();
 }
 
 // ---------------------------------------------------------------- radix
@@ -165,7 +168,7 @@ std::uint32_t RadixSorter::descending_bits(float key) {
     return ~u;                                       // descending
 }
 
-void RadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> RadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     constexpr int kPasses = 3;
     constexpr std::array<int, kPasses> kShift{0, 11, 22};
     constexpr std::array<std::uint32_t, kPasses> kMask{0x7FFu, 0x7FFu, 0x3FFu};
@@ -211,6 +214,7 @@ void RadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& 
     }
     order.resize(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(src[i]);
+    return success();
 }
 
 // ---------------------------------------------------------------- adaptive
@@ -218,14 +222,15 @@ void RadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& 
 AdaptiveSorter::AdaptiveSorter(std::uint32_t slabs)
     : name_("adaptive:" + std::to_string(clamp_slabs(slabs))), bucket_(slabs) {}
 
-void AdaptiveSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> AdaptiveSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     if (moving_) {
-        bucket_.sort(keys, order);
+        PTVK_CHECK_OK(bucket_.sort(keys, order));
         last_exact_ = false;
     } else {
-        exact_.sort(keys, order);
+        PTVK_CHECK_OK(exact_.sort(keys, order));
         last_exact_ = true;
     }
+    return success();
 }
 
 // ---------------------------------------------------------------- factory

@@ -5,7 +5,7 @@
 // Centroid order is an approximation of visibility either way.
 //
 // Key convention: keys[i] is tet i's sort key, larger = farther from the eye
-// (eye-space depth or distance to the eye; see notes/algorithm.md, Pass 2).
+// (eye-space depth, or the distance to the eye in perspective).
 // A NaN key marks a discarded tet (culled or degenerate); it is left out of
 // the output. The output `order` lists the visible tets back to front
 // (descending key). `order` is resized, so a caller that keeps it between
@@ -35,8 +35,9 @@ public:
     // make_sorter(name()) builds an equivalent sorter.
     virtual std::string_view name() const = 0;
     // Exact sorters are STABLE: equal keys keep ascending index order, and
-    // -0.0 equals +0.0.
-    virtual void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) = 0;
+    // -0.0 equals +0.0. The CPU sorters never fail; a device sort can (it
+    // may need bigger buffers than the device can allocate).
+    virtual Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) = 0;
     // Renderer hint: the view is moving this frame (paper 3.2). Only the
     // adaptive policy acts on it.
     virtual void set_moving(bool /*moving*/) {}
@@ -45,14 +46,14 @@ public:
 };
 
 // Runs s.sort() and reports its time and the visible count.
-SortStats timed_sort(Sorter& s, std::span<const float> keys, std::vector<std::uint32_t>& order);
+Result<SortStats> timed_sort(Sorter& s, std::span<const float> keys, std::vector<std::uint32_t>& order);
 
 // "none": the visible tets in index order (no sort; for measuring the cost of
 // sorting and for order-independent debugging).
 class IdentitySorter final : public Sorter {
 public:
     std::string_view name() const override { return "none"; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
     bool last_was_exact() const override { return false; }
 };
 
@@ -71,7 +72,7 @@ public:
     explicit BucketSorter(std::uint32_t slabs = 20);
 
     std::string_view name() const override { return name_; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
     bool last_was_exact() const override { return false; }
 
     std::uint32_t slabs() const { return slabs_; }
@@ -100,7 +101,7 @@ private:
 class ExactSorter final : public Sorter {
 public:
     std::string_view name() const override { return "exact"; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
     bool last_was_exact() const override { return true; }
 
     struct Item {
@@ -125,7 +126,7 @@ private:
 class RadixSorter final : public Sorter {
 public:
     std::string_view name() const override { return "radix"; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
     bool last_was_exact() const override { return true; }
 
     // The descending-order image of a key (exposed for tests).
@@ -145,7 +146,7 @@ public:
     explicit AdaptiveSorter(std::uint32_t slabs = 20);
 
     std::string_view name() const override { return name_; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
     void set_moving(bool moving) override { moving_ = moving; }
     bool last_was_exact() const override { return last_exact_; }
     bool moving() const { return moving_; }

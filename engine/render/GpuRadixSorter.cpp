@@ -5,8 +5,6 @@
 #include "vk/Sync.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace ptvk {
 
@@ -173,7 +171,7 @@ std::uint32_t GpuRadixSorter::visible_count() const {
     return v;
 }
 
-Result<void> GpuRadixSorter::sort_checked(std::span<const float> keys, std::vector<std::uint32_t>& order) {
+Result<void> GpuRadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
     if (keys.size() > 0xffffffffull / 2) return Error{"gpu-radix: too many keys"};
     const auto n = static_cast<std::uint32_t>(keys.size());
     order.clear();
@@ -209,17 +207,6 @@ Result<void> GpuRadixSorter::sort_checked(std::span<const float> keys, std::vect
         readback_.read(order.data(), VkDeviceSize(visible) * 4);
     }
     return success();
-}
-
-void GpuRadixSorter::sort(std::span<const float> keys, std::vector<std::uint32_t>& order) {
-    auto r = sort_checked(keys, order);
-    if (!r) {
-        // The Sorter interface has no error channel; failing to allocate
-        // here is fatal, reported like a failed Vulkan call.
-        std::fprintf(stderr, "%s:%d: gpu-radix sort failed: %s\n", __FILE__, __LINE__, r.error().message.c_str());
-        std::fflush(stderr);
-        std::abort();
-    }
 }
 
 }  // namespace ptvk

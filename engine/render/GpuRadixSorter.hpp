@@ -47,12 +47,10 @@ public:
     std::string_view name() const override { return "gpu-radix"; }
     bool last_was_exact() const override { return true; }
     // Sorter interface: uploads the keys, sorts on the device, reads the
-    // order back. Stops the process (like PTVK_VK_CHECK) if the device
-    // cannot allocate the buffers for a bigger input; use sort_checked to
-    // get that as an Error instead.
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
-    Result<void> sort_checked(std::span<const float> keys, std::vector<std::uint32_t>& order);
-    // Milliseconds of the last sort_checked's device work alone (CPU clock
+    // order back. An input bigger than any before grows the buffers; a
+    // device that cannot allocate them gives an Error.
+    Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override;
+    // Milliseconds of the last sort's device work alone (CPU clock
     // around its submission: lavapipe's timestamps do not bracket compute).
     double last_device_ms() const { return last_device_ms_; }
 

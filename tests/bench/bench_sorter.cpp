@@ -49,13 +49,23 @@ class StdStableSorter final : public ptvk::Sorter {
 public:
     std::string_view name() const override { return "std::stable_sort"; }
     bool last_was_exact() const override { return true; }
-    void sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override {
+    ptvk::Result<void> sort(std::span<const float> keys, std::vector<std::uint32_t>& order) override {
         order.clear();
         for (std::uint32_t i = 0; i < keys.size(); ++i)
             if (keys[i] == keys[i]) order.push_back(i);
         std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] > keys[b]; });
+        return ptvk::success();
     }
 };
+
+// A sort that fails (a device out of memory) ends the benchmark with its message.
+double must(const ptvk::Result<ptvk::SortStats>& r) {
+    if (!r) {
+        std::fprintf(stderr, "%s\n", r.error().message.c_str());
+        std::exit(1);
+    }
+    return r->ms;
+}
 
 }  // namespace
 
@@ -95,11 +105,11 @@ int main(int argc, char** argv) {
             std::vector<std::uint32_t> reference;
             std::vector<std::uint32_t> order;
             for (auto& s : sorters) {
-                s->sort(keys, order);  // warm-up: scratch and order grow here
+                must(ptvk::timed_sort(*s, keys, order));  // warm-up: scratch and order grow here
                 double best = 1e300;
                 double best_device = 1e300;
                 for (int r = 0; r < repeats; ++r) {
-                    best = std::min(best, ptvk::timed_sort(*s, keys, order).ms);
+                    best = std::min(best, must(ptvk::timed_sort(*s, keys, order)));
                     if (s.get() == gpu_sorter) best_device = std::min(best_device, gpu_sorter->last_device_ms());
                 }
                 if (s->name() == "radix") reference = order;

@@ -40,7 +40,7 @@ std::unique_ptr<GpuRadixSorter> make_gpu_sorter(vk::Device& device, std::uint32_
 
 void expect_identical(GpuRadixSorter& sorter, const std::vector<float>& keys, const std::string& what) {
     std::vector<std::uint32_t> got;
-    auto r = sorter.sort_checked(keys, got);
+    auto r = sorter.sort(keys, got);
     ASSERT_TRUE(r.ok()) << what << ": " << r.error().message;
     const auto want = stable_reference(keys);
     ASSERT_EQ(got.size(), want.size()) << what;
@@ -111,8 +111,8 @@ TEST_F(VkTest, GpuRadixAgreesWithTheCpuExactSorters) {
     for (const char* spec : {"exact", "radix"}) {
         auto cpu = make_sorter(spec);
         ASSERT_TRUE(cpu.ok());
-        (*cpu)->sort(keys, want);
-        sorter->sort(keys, got);
+        ASSERT_TRUE((*cpu)->sort(keys, want));
+        ASSERT_TRUE(sorter->sort(keys, got));
         EXPECT_EQ(got, want) << spec;
     }
 }

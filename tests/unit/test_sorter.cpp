@@ -92,7 +92,7 @@ std::vector<KeySet> key_sets() {
 void expect_exact(ptvk::Sorter& sorter) {
     Order order;
     for (const KeySet& s : key_sets()) {
-        sorter.sort(s.keys, order);
+        ASSERT_TRUE(sorter.sort(s.keys, order));
         ASSERT_EQ(order, reference_order(s.keys)) << sorter.name() << " on " << s.name;
         EXPECT_TRUE(sorter.last_was_exact());
     }
@@ -118,14 +118,14 @@ TEST(Sorter, ExactSortersOnNearlySortedKeys) {
     ptvk::ExactSorter exact;
     ptvk::RadixSorter radix;
     Order a, b;
-    exact.sort(keys, a);
-    radix.sort(keys, b);
+    ASSERT_TRUE(exact.sort(keys, a));
+    ASSERT_TRUE(radix.sort(keys, b));
     const Order want = reference_order(keys);
     EXPECT_EQ(a, want);
     EXPECT_EQ(b, want);
     std::reverse(keys.begin(), keys.end());
-    exact.sort(keys, a);
-    radix.sort(keys, b);
+    ASSERT_TRUE(exact.sort(keys, a));
+    ASSERT_TRUE(radix.sort(keys, b));
     EXPECT_EQ(a, reference_order(keys));
     EXPECT_EQ(b, reference_order(keys));
 }
@@ -148,18 +148,18 @@ TEST(Sorter, RadixReusesScratch) {
     std::uniform_real_distribution<float> uni(0.0f, 1.0f);
     for (float& k : keys) k = uni(rng);
     Order order;
-    s.sort(keys, order);
+    ASSERT_TRUE(s.sort(keys, order));
     EXPECT_EQ(s.scratch_growths(), 1u);
     const std::uint32_t* data = order.data();
     for (int frame = 0; frame < 5; ++frame) {
         for (float& k : keys) k = uni(rng);
-        s.sort(keys, order);
-        s.sort(std::span<const float>(keys).first(1000), order);  // fewer keys: still no growth
+        ASSERT_TRUE(s.sort(keys, order));
+        ASSERT_TRUE(s.sort(std::span<const float>(keys).first(1000), order));  // fewer keys: still no growth
     }
     EXPECT_EQ(s.scratch_growths(), 1u);
     EXPECT_EQ(order.data(), data);  // the caller's vector is reused too
     keys.resize(60000, 0.5f);
-    s.sort(keys, order);
+    ASSERT_TRUE(s.sort(keys, order));
     EXPECT_EQ(s.scratch_growths(), 2u);
     EXPECT_EQ(order, reference_order(keys));
 }
@@ -196,7 +196,7 @@ TEST(Sorter, BucketOrderInvariants) {
         BucketSorter s(slabs);
         Order order;
         for (const KeySet& set : key_sets()) {
-            s.sort(set.keys, order);
+            ASSERT_TRUE(s.sort(set.keys, order));
             expect_valid_bucket_order(s, set.keys, order, set.name + " slabs " + std::to_string(slabs));
             EXPECT_FALSE(s.last_was_exact());
         }
@@ -207,7 +207,7 @@ TEST(Sorter, BucketRangeIgnoresNaNAndInfinity) {
     BucketSorter s(20);
     Order order;
     const std::vector<float> keys = {kNaN, 4.0f, -kInf, 1.0f, kInf, 2.5f, kNaN};
-    s.sort(keys, order);
+    ASSERT_TRUE(s.sort(keys, order));
     EXPECT_EQ(s.last_min(), 1.0f);
     EXPECT_EQ(s.last_max(), 4.0f);
     // +inf shares the farthest bucket with the max key, -inf the nearest
@@ -228,7 +228,7 @@ TEST(Sorter, BucketUsesEverySlabForUniformKeys) {
         for (std::uint32_t slabs : {20u, 100u}) {
             BucketSorter s(slabs);
             Order order;
-            s.sort(keys, order);
+            ASSERT_TRUE(s.sort(keys, order));
             const double expected = static_cast<double>(keys.size()) / slabs;
             for (std::uint32_t b = 0; b < slabs; ++b) {
                 EXPECT_GT(s.bucket_counts()[b], 0u) << "bucket " << b << " of " << slabs << " empty for [" << lo << ", " << hi << "]";
@@ -263,7 +263,7 @@ TEST(Sorter, BucketAllEqualIsOneBucketInIndexOrder) {
     BucketSorter s(20);
     Order order;
     const std::vector<float> keys = {2.0f, 2.0f, kNaN, 2.0f, 2.0f};
-    s.sort(keys, order);
+    ASSERT_TRUE(s.sort(keys, order));
     EXPECT_EQ(order, (Order{0, 1, 3, 4}));
     EXPECT_EQ(s.bucket_counts()[0], 4u);
 }
@@ -273,7 +273,7 @@ TEST(Sorter, BucketAllEqualIsOneBucketInIndexOrder) {
 TEST(Sorter, IdentityKeepsVisibleInIndexOrder) {
     ptvk::IdentitySorter s;
     Order order;
-    s.sort(std::vector<float>{3.0f, kNaN, 1.0f, 2.0f, kNaN}, order);
+    ASSERT_TRUE(s.sort(std::vector<float>{3.0f, kNaN, 1.0f, 2.0f, kNaN}, order));
     EXPECT_EQ(order, (Order{0, 2, 3}));
     EXPECT_FALSE(s.last_was_exact());
 }
@@ -287,17 +287,17 @@ TEST(Sorter, AdaptiveBucketsWhileMovingExactWhenStill) {
     ptvk::AdaptiveSorter adaptive(20);
     BucketSorter bucket(20);
     Order a, b;
-    adaptive.sort(keys, a);  // starts still
+    ASSERT_TRUE(adaptive.sort(keys, a));  // starts still
     EXPECT_TRUE(adaptive.last_was_exact());
     EXPECT_EQ(a, reference_order(keys));
     adaptive.set_moving(true);
-    adaptive.sort(keys, a);
-    bucket.sort(keys, b);
+    ASSERT_TRUE(adaptive.sort(keys, a));
+    ASSERT_TRUE(bucket.sort(keys, b));
     EXPECT_FALSE(adaptive.last_was_exact());
     EXPECT_EQ(a, b);
     EXPECT_NE(a, reference_order(keys));  // 20 slabs cannot order 20000 keys exactly
     adaptive.set_moving(false);
-    adaptive.sort(keys, a);
+    ASSERT_TRUE(adaptive.sort(keys, a));
     EXPECT_TRUE(adaptive.last_was_exact());
     EXPECT_EQ(a, reference_order(keys));
 }
@@ -335,7 +335,9 @@ TEST(Sorter, FactoryParsesSpecs) {
 TEST(Sorter, TimedSortReportsVisibleCount) {
     ptvk::RadixSorter s;
     Order order;
-    const ptvk::SortStats st = ptvk::timed_sort(s, std::vector<float>{1.0f, kNaN, 0.5f}, order);
+    const auto timed = ptvk::timed_sort(s, std::vector<float>{1.0f, kNaN, 0.5f}, order);
+    ASSERT_TRUE(timed);
+    const ptvk::SortStats st = *timed;
     EXPECT_EQ(st.visible, 2u);
     EXPECT_GE(st.ms, 0.0);
     EXPECT_EQ(order, (Order{0, 2}));

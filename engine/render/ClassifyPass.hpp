@@ -1,0 +1,58 @@
+// ClassifyPass: pass 1 of Marroquim et al. 2006 (Section 3.1). One fragment
+// per tet over a grid_w x grid_h grid classifies the tet's projection into
+// one of the paper's four classes (or discards it: degenerate, outside the
+// near plane's rule, or transparent under the TF) and writes the thick
+// vertex and the centroid sort key into colour attachments, the paper's
+// render targets.
+//
+// Reads: mesh, cases, frame, tf_opaque. Writes: geom, key, counters, and for
+// the indexed draw the thick vertex (clip position, interpolants) and the
+// case word of each tet.
+#pragma once
+
+#include "core/Result.hpp"
+#include "render/PassContext.hpp"
+#include "vk/Buffer.hpp"
+#include "vk/Image.hpp"
+#include "vk/Pipeline.hpp"
+
+#include <array>
+#include <vector>
+
+namespace ptvk {
+
+class ClassifyPass {
+public:
+    static PassDecl declare(bool indexed);
+    static Result<ClassifyPass> create(const PassContext& ctx);
+    void add_bindings(std::vector<vk::Binding>& out) const;
+    void write_descriptors(vk::DescriptorSet& set) const;
+    Result<void> create_pipeline(const PassContext& ctx, VkPipelineLayout layout);
+
+    // A frame's classification, in three parts so that GPU timestamps can
+    // bracket the draw alone: clear the counters after the previous frame's
+    // readers; draw the grid; make the attachments and counters ready for
+    // copies, host reads and the fan draw's vertex stage.
+    void record_setup(VkCommandBuffer cmd) const;
+    void record(VkCommandBuffer cmd, const SharedSet& set) const;
+    void record_done(VkCommandBuffer cmd) const;
+    VkImage key_image() const { return key_.handle(); }
+    VkImage case_image() const { return case_image_.handle(); }
+    const vk::Buffer& counters() const { return counters_; }
+    std::uint32_t grid_w() const { return grid_w_; }
+    std::uint32_t grid_h() const { return grid_h_; }
+
+    // For tests: geom (4 floats per tet) and the keys of the last frame.
+    Result<void> read_back(const PassContext& ctx, std::vector<float>& geom, std::vector<float>& keys) const;
+
+private:
+    std::vector<VkImage> images() const;
+    std::vector<VkImageView> views() const;
+    std::uint32_t grid_w_ = 1, grid_h_ = 1;
+    bool indexed_ = false;
+    vk::Image geom_, key_, thick_clip_, thick_ray_, case_image_;
+    vk::Buffer counters_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace ptvk

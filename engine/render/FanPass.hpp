@@ -1,0 +1,79 @@
+// FanPass: pass 3 of Marroquim et al. 2006 (Section 3.3). Each visible tet,
+// back to front, is drawn as the triangle fan of its class around the thick
+// vertex, and each fragment composites its ray segment through the tet
+// (average colouring, or partial pre-integration with the psi table,
+// Section 4) over the colour target.
+//
+// Two draws read the sort differently (render.draw): "indexed", a plain
+// index stream over the mesh vertices and the classification's thick
+// vertices; "pull", indirect draws replaying one static fan pattern whose
+// vertex stage gathers the order, the classification and the mesh.
+//
+// The pipeline is a variant per frame: what a frame does not need is
+// compiled out (llvmpipe runs every branch of a fragment shader under a
+// mask, so a feature left in costs every fragment). Bits: kNearPath (the
+// frame has class-5 tets), kFarCut (the far plane cuts the mesh), kPsiTail
+// (a + b can pass the psi table's accurate range: 2 tau_max diag >
+// PSI_TAIL_DEPTH). Variants are built on first use.
+//
+// The raster-only baseline (render.raster_baseline, benchmarks only)
+// captures the last frame's fan vertices and redraws the same triangles
+// with trivial shaders.
+#pragma once
+
+#include "core/Result.hpp"
+#include "render/ColorTarget.hpp"
+#include "render/PassContext.hpp"
+#include "render/SortStage.hpp"
+#include "scene/Camera.hpp"
+#include "vk/Buffer.hpp"
+#include "vk/Pipeline.hpp"
+
+#include <array>
+#include <vector>
+
+namespace ptvk {
+
+class SceneInputs;
+
+class FanPass {
+public:
+    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4;
+
+    // Adds the fan draw (and the baseline's capture and redraw).
+    static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque);
+    static Result<FanPass> create(const PassContext& ctx);
+    void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const;
+    void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
+    // The variant a frame with neither near-plane tets nor a far cut uses,
+    // and the baseline's pipelines.
+    Result<void> create_pipelines(const PassContext& ctx, VkPipelineLayout layout, VkFormat color_format,
+                                  const SceneInputs& inputs);
+
+    std::uint32_t frame_variant(const CameraState& camera, std::uint32_t near_tets, const SceneInputs& inputs) const;
+    Result<VkPipeline> pipeline_for(const PassContext& ctx, std::uint32_t variant);
+    // Draws `list` with `pipeline` over the target (loaded when an opaque
+    // pass drew first, else cleared).
+    void record(VkCommandBuffer cmd, const ColorTarget& target, const SharedSet& set, VkPipeline pipeline,
+                const FanDrawList& list) const;
+    // The baseline for the last frame's `list`: milliseconds of the trivial
+    // redraw's submission (CPU clock around submit and wait).
+    Result<double> run_raster_baseline(const PassContext& ctx, const ColorTarget& target, const SharedSet& set,
+                                       const FanDrawList& list) const;
+
+private:
+    void record_draw(VkCommandBuffer cmd, const ColorTarget& target, const SharedSet& set, VkPipeline pipeline,
+                     const FanDrawList& list, bool vertex_input) const;
+    Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
+    bool psi_tail(const SceneInputs& inputs) const;
+
+    bool indexed_ = false, preint_ = false, context_ = false;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkFormat color_format_ = VK_FORMAT_UNDEFINED;
+    vk::Buffer fan_indices_;  // the pulled draw's static pattern
+    std::array<vk::Pipeline, 8> variants_;
+    vk::Buffer capture_;
+    vk::Pipeline capture_pipeline_, baseline_pipeline_;
+};
+
+}  // namespace ptvk

@@ -1,0 +1,53 @@
+// SceneInputs: what the passes read and never write. The mesh (uploaded
+// once, recentred in double, scalars normalised to the TF domain), the case
+// table, the per-frame constants, the transfer function's texture with the
+// prefix counts of its zero-opacity texels, and the psi table when the
+// colouring pre-integrates.
+#pragma once
+
+#include "core/Result.hpp"
+#include "mesh/TetMesh.hpp"
+#include "render/PassContext.hpp"
+#include "scene/Camera.hpp"
+#include "pt/SharedLayout.hpp"
+#include "vk/Buffer.hpp"
+#include "vk/Image.hpp"
+
+#include <vector>
+
+namespace ptvk {
+
+class SceneInputs {
+public:
+    // Uploads the mesh and the case table; with `keep_tets`, also keeps the
+    // uploaded tets on the host (the indexed draw's CPU half names their
+    // vertices). The TF and psi table come with write_descriptors().
+    static Result<SceneInputs> create(const PassContext& ctx, const TetMesh& mesh, bool keep_tets);
+    static void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out);
+    // Uploads the TF and psi table and points `set` at every input.
+    Result<void> write_descriptors(const PassContext& ctx, vk::DescriptorSet& set);
+
+    // Re-uploads the TF's texels and its zero-opacity prefix counts only.
+    Result<void> set_transfer_function(const PassContext& ctx, vk::DescriptorSet* set, const TransferFunction& tf);
+    const TransferFunction& transfer_function() const { return tf_; }
+    // The largest TF texel tau, without the opacity scale.
+    float tf_max_tau() const { return tf_max_tau_; }
+    // The frame's constants for `camera` (visible_count left 0).
+    shared::PtFrame frame_constants(const PassContext& ctx, const CameraState& camera) const;
+    void write_frame(const shared::PtFrame& f) { frame_.write(&f, sizeof(f)); }
+    const std::vector<Tet>& host_tets() const { return tets_host_; }
+    const Bounds& local_bounds() const { return local_bounds_; }  // the mesh's box, recentred
+
+private:
+    Result<void> upload_psi(const PassContext& ctx);
+    vk::Buffer vertices_, tets_, cases_, frame_, tf_opaque_;
+    vk::Image tf_texture_, psi_texture_;
+    vk::Sampler sampler_;
+    std::vector<Tet> tets_host_;
+    TransferFunction tf_;
+    float tf_max_tau_ = 0.0f;
+    double scalar_lo_ = 0.0, scalar_hi_ = 1.0;
+    Bounds local_bounds_;
+};
+
+}  // namespace ptvk

@@ -1,0 +1,195 @@
+#include "render/SortStage.hpp"
+
+#include "pt/FanIndexStream.hpp"
+#include "pt/Sorter.hpp"
+#include "render/ClassifyPass.hpp"
+#include "render/GpuRadixSorter.hpp"
+#include "vk/Check.hpp"
+#include "vk/Commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace ptvk {
+
+namespace sh = shared;
+using R = RenderResource;
+using Clock = std::chrono::steady_clock;
+
+static double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void SortStage::declare(PassGraph& graph, bool gpu_sort, bool indexed) {
+    // With the device sort the keys never leave the device: no readback,
+    // no CPU sort.
+    if (gpu_sort) {
+        graph.add({"sort_gpu_radix", {R::Key}, {R::RadixBuffers, R::Order, R::DrawCommand}});
+        return;
+    }
+    graph.add({"readback_keys", {R::Key}, {R::KeyReadback}});
+    if (indexed)
+        graph.add({"sort_cpu", {R::KeyReadback, R::CaseWords}, {R::IndexStream}});
+    else
+        graph.add({"sort_cpu", {R::KeyReadback}, {R::Order, R::DrawCommand}});
+}
+
+SortStage::~SortStage() = default;
+
+Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std::span<const Tet> tets) {
+    std::unique_ptr<SortStage> s(new SortStage());
+    vk::Device& dev = ctx.dev();
+    const std::uint32_t n = ctx.tet_count;
+    const VkDeviceSize texels = VkDeviceSize(ctx.grid_w) * ctx.grid_h;
+    s->indexed_ = ctx.uses(R::IndexStream);
+    s->tets_ = tets;
+    if (ctx.uses(R::RadixBuffers)) {
+        GpuRadixOptions go;
+        go.capacity = n;
+        go.raw_capacity = static_cast<std::uint32_t>(texels);  // the key image is copied whole
+        go.draw_commands = true;
+        PTVK_TRY(auto gs, GpuRadixSorter::create(dev, go));
+        s->gpu_sorter_ = gs.get();
+        s->sorter_ = std::move(gs);
+        PTVK_TRY(s->cmd_sort_, ctx.pool->allocate());
+        PTVK_TRY(s->fence_, vk::create_fence(dev));
+        return s;
+    }
+    PTVK_TRY(s->sorter_, make_sorter(ctx.scene->render.sort));
+    PTVK_TRY(s->key_readback_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                  vk::MemoryUse::Readback, "sort"));
+    s->keys_host_.resize(n);
+    s->order_host_.reserve(n);
+    if (s->indexed_) {
+        PTVK_TRY(s->case_words_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                    vk::MemoryUse::Readback, "sort"));
+        PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(n) * kFanIndicesPerTet * 4,
+                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
+        s->case_host_.resize(n);
+    } else {
+        PTVK_TRY(s->order_, vk::Buffer::create(dev, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                               vk::MemoryUse::Upload, "sort"));
+        const std::uint32_t chunks = (n + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
+        PTVK_TRY(s->commands_, vk::Buffer::create(dev, VkDeviceSize(chunks) * sizeof(VkDrawIndexedIndirectCommand),
+                                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
+    }
+    return s;
+}
+
+void SortStage::add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const {
+    if (ctx.uses(R::Order)) out.push_back({sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
+}
+
+void SortStage::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const {
+    if (ctx.uses(R::Order))
+        set.write_buffer(sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                         gpu_sorter_ ? gpu_sorter_->order() : order_.handle());
+}
+
+void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify) const {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {classify.grid_w(), classify.grid_h(), 1};
+    // The device sort reads the keys where they are copied; the CPU sorters
+    // read them (and the indexed draw its case words) from mapped memory.
+    std::vector<VkImage> copied{classify.key_image()};
+    if (indexed_) copied.push_back(classify.case_image());
+    vk::to_transfer_source(cmd, copied, true);
+    vkCmdCopyImageToBuffer(cmd, classify.key_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           gpu_sorter_ ? gpu_sorter_->raw_keys() : key_readback_.handle(), 1, &region);
+    if (indexed_)
+        vkCmdCopyImageToBuffer(cmd, classify.case_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, case_words_.handle(), 1,
+                               &region);
+    vk::to_transfer_source(cmd, copied, false);
+    if (gpu_sorter_)
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    else
+        vk::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
+Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st,
+                                   shared::PtFrame& f) {
+    PTVK_TRY(FanDrawList list, gpu_sorter_ ? run_on_device(ctx, classify, st) : run_on_cpu(ctx, classify, st));
+    f.visible_count = st.visible;
+    return list;
+}
+
+// Keys -> order -> draw commands on the device, with nothing read back but
+// the counters. Its own submission so the CPU clock times it (lavapipe's
+// timestamps miss compute).
+Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st) {
+    PTVK_VK_CHECK(vkResetCommandBuffer(cmd_sort_, 0));
+    vk::begin_commands(cmd_sort_);
+    gpu_sorter_->record(cmd_sort_, ctx.tet_count);
+    vk::end_commands(cmd_sort_);
+    st.sort_ms = vk::submit_and_wait(ctx.dev(), cmd_sort_, fence_);
+    classify.counters().read(st.per_class.data(), sizeof(st.per_class));
+    st.visible = gpu_sorter_->visible_count();
+    st.sorter = std::string(gpu_sorter_->name());
+    // Every chunk: those past the visible tets have zero indices.
+    FanDrawList list;
+    list.commands = gpu_sorter_->commands();
+    list.draws = (ctx.tet_count + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
+    return list;
+}
+
+// Read the keys back, sort, write the order and the draw commands (or the
+// index stream) into mapped memory.
+Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st) {
+    auto t0 = Clock::now();
+    key_readback_.read(keys_host_.data(), VkDeviceSize(ctx.tet_count) * 4);
+    if (indexed_) {
+        // The indexed classification counts nothing on the device: its case
+        // words (class bits, or the slot of a tet left out) are read here.
+        case_words_.read(case_host_.data(), VkDeviceSize(ctx.tet_count) * 4);  // the first tet_count texels
+        st.per_class = {};
+        for (const std::uint32_t w : case_host_) ++st.per_class[w & sh::PT_CLASS_MASK];
+    } else {
+        classify.counters().read(st.per_class.data(), sizeof(st.per_class));
+    }
+    st.readback_ms = ms_since(t0);
+    t0 = Clock::now();
+    PTVK_CHECK_OK(sorter_->sort(keys_host_, order_host_));
+    // Stress-suite mutants: one bucket (the visible tets in index order), or
+    // the order reversed.
+    if (ctx.mutant.one_bucket_sort) std::sort(order_host_.begin(), order_host_.end());
+    if (ctx.mutant.reversed_sort) std::reverse(order_host_.begin(), order_host_.end());
+    st.sort_ms = ms_since(t0);
+    st.sorter = std::string(sorter_->name());
+    st.visible = static_cast<std::uint32_t>(order_host_.size());
+    t0 = Clock::now();
+    FanDrawList list;
+    if (indexed_) {
+        // The frame's triangles in draw order (FanIndexStream.hpp).
+        auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
+        list.indexed = true;
+        list.index_stream = index_stream_;
+        list.index_count = write_fan_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
+        index_stream_.flush();
+    } else {
+        if (!order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
+        list.commands = commands_;
+        list.draws = write_fan_commands(st.visible);
+    }
+    st.upload_ms = ms_since(t0);
+    return list;
+}
+
+// One indexed indirect command per chunk of PT_FAN_CHUNK visible tets, each
+// replaying the static uint16 pattern of PT_FAN_INDICES per tet from vertex
+// offset first * PT_FAN_SLOTS (fan.vert turns the vertex id back into the
+// order slot). shaders/radix_commands.comp writes the same layout.
+std::uint32_t SortStage::write_fan_commands(std::uint32_t visible) {
+    std::uint32_t draws = 0;
+    for (std::uint32_t first = 0; first < visible; first += sh::PT_FAN_CHUNK, ++draws) {
+        const std::uint32_t n = std::min(sh::PT_FAN_CHUNK, visible - first);
+        const VkDrawIndexedIndirectCommand c{n * sh::PT_FAN_INDICES, 1u, 0u,
+                                             static_cast<std::int32_t>(first * sh::PT_FAN_SLOTS), 0u};
+        commands_.write(&c, sizeof(c), VkDeviceSize(draws) * sizeof(c));
+    }
+    return draws;
+}
+
+}  // namespace ptvk

@@ -1,0 +1,80 @@
+// SortStage: pass 2 of Marroquim et al. 2006 (Section 3.2), the visibility
+// order of the classified tets, and what the fan draw needs from it.
+//
+// Three forms, one per scene:
+//   * CPU sorter, pulled draw: the keys are copied to host memory
+//     (readback_keys), sorted (pt/Sorter), and the order plus one indirect
+//     command per chunk of PT_FAN_CHUNK visible tets written to mapped
+//     buffers;
+//   * CPU sorter, indexed draw: the case words come back with the keys, and
+//     the sorted tets' triangles are written as an index stream
+//     (pt/FanIndexStream);
+//   * "gpu-radix": the keys are copied into the device sort's buffers and
+//     never leave the device; the sort writes the order and the commands
+//     itself (shaders/radix_commands.comp writes the same command layout as
+//     write_fan_commands below).
+#pragma once
+
+#include "core/Result.hpp"
+#include "mesh/TetMesh.hpp"
+#include "pt/SharedLayout.hpp"
+#include "render/PassContext.hpp"
+#include "render/PtRenderer.hpp"
+#include "vk/Buffer.hpp"
+#include "vk/Sync.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace ptvk {
+
+class ClassifyPass;
+class GpuRadixSorter;
+class Sorter;
+
+// What the fan draw reads from the sort: an index stream with its length,
+// or the indirect commands and how many there are.
+struct FanDrawList {
+    bool indexed = false;
+    VkBuffer index_stream = VK_NULL_HANDLE;
+    std::uint32_t index_count = 0;
+    VkBuffer commands = VK_NULL_HANDLE;
+    std::uint32_t draws = 0;
+};
+
+class SortStage {
+public:
+    static void declare(PassGraph& graph, bool gpu_sort, bool indexed);
+    // `tets`: the tets as uploaded (the indexed draw names their vertices).
+    static Result<std::unique_ptr<SortStage>> create(const PassContext& ctx, std::span<const Tet> tets);
+    ~SortStage();
+    void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const;
+    void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
+
+    // In the classification's submission: copies the keys (and case words)
+    // where the sort reads them.
+    void record_copies(VkCommandBuffer cmd, const ClassifyPass& classify) const;
+    // After that submission: sorts, fills `st` (sort times, classes, the
+    // visible count, the sorter's name) and `f.visible_count`, and returns
+    // what the fan draw reads.
+    Result<FanDrawList> run(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st, shared::PtFrame& f);
+    Sorter& sorter() { return *sorter_; }
+
+private:
+    SortStage() = default;
+    Result<FanDrawList> run_on_device(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st);
+    Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st);
+    std::uint32_t write_fan_commands(std::uint32_t visible);
+
+    std::unique_ptr<Sorter> sorter_;
+    GpuRadixSorter* gpu_sorter_ = nullptr;  // sorter_, when it is the device sort
+    VkCommandBuffer cmd_sort_ = VK_NULL_HANDLE;
+    vk::Fence fence_;
+    bool indexed_ = false;
+    vk::Buffer key_readback_, case_words_, index_stream_, order_, commands_;
+    std::span<const Tet> tets_;
+    std::vector<float> keys_host_;
+    std::vector<std::uint32_t> order_host_, case_host_;
+};
+
+}  // namespace ptvk
