@@ -1,6 +1,6 @@
 #version 460
 // After the sort: one indexed indirect draw per chunk of PT_FAN_CHUNK
-// visible tets (the same commands the CPU path writes; see PtRenderer).
+// visible tets (the same commands the CPU path writes: SortStage::write_fan_commands).
 // Visible tets are the first state[0] entries of the sorted order, so the
 // list is compacted by construction; chunks past the end get zero indices
 // and cost nothing.

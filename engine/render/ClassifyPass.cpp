@@ -123,9 +123,11 @@ void ClassifyPass::record_setup(VkCommandBuffer cmd) const {
                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
-void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set) const {
-    // One fragment per tet over the grid (every texel of a tet is written;
-    // the tail past the last tet is never read).
+void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count) const {
+    // One fragment per tet over the rows that hold them (every texel of a
+    // tet is written; the tail past the last tet is never read).
+    const std::uint32_t rows = rows_for(count);
+    if (rows == 0) return;
     std::vector<VkRenderingAttachmentInfo> outs;
     for (VkImageView v : views()) {
         VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -136,13 +138,13 @@ void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set) const {
         outs.push_back(a);
     }
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {grid_w_, grid_h_}};
+    ri.renderArea = {{0, 0}, {grid_w_, rows}};
     ri.layerCount = 1;
     ri.colorAttachmentCount = static_cast<std::uint32_t>(outs.size());
     ri.pColorAttachments = outs.data();
     vkCmdBeginRendering(cmd, &ri);
-    const VkViewport vp{0, 0, float(grid_w_), float(grid_h_), 0, 1};
-    const VkRect2D sc{{0, 0}, {grid_w_, grid_h_}};
+    const VkViewport vp{0, 0, float(grid_w_), float(rows), 0, 1};
+    const VkRect2D sc{{0, 0}, {grid_w_, rows}};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);

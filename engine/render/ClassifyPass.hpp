@@ -34,15 +34,19 @@ public:
     // readers; draw the grid; make the attachments and counters ready for
     // copies, host reads and the fan draw's vertex stage.
     void record_setup(VkCommandBuffer cmd) const;
-    void record(VkCommandBuffer cmd, const SharedSet& set) const;
+    // Classifies device tets 0 .. count-1 (the TF's candidates).
+    void record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count) const;
     void record_done(VkCommandBuffer cmd) const;
     VkImage key_image() const { return key_.handle(); }
     VkImage case_image() const { return case_image_.handle(); }
     const vk::Buffer& counters() const { return counters_; }
     std::uint32_t grid_w() const { return grid_w_; }
     std::uint32_t grid_h() const { return grid_h_; }
+    // The grid rows that hold device tets 0 .. count-1.
+    std::uint32_t rows_for(std::uint32_t count) const { return (count + grid_w_ - 1) / grid_w_; }
 
-    // For tests: geom (4 floats per tet) and the keys of the last frame.
+    // For tests: geom (4 floats per tet) and the keys of the last frame,
+    // per device tet id.
     Result<void> read_back(const PassContext& ctx, std::vector<float>& geom, std::vector<float>& keys) const;
 
 private:

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ptvk {
@@ -211,16 +212,18 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     m.queries->reset(cmd);
     m.classify->record_setup(cmd);
     m.queries->write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    m.classify->record(cmd, m.shared_set);
+    const std::uint32_t classified = m.inputs->classified_count();
+    st.classified = classified;
+    m.classify->record(cmd, m.shared_set, classified);
     m.queries->write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
     m.classify->record_done(cmd);
-    m.sort->record_copies(cmd, *m.classify);
+    m.sort->record_copies(cmd, *m.classify, classified);
     vk::end_commands(cmd);
     st.classify_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
     PTVK_TRY(st.classify_ms, m.queries->elapsed_ms(0, 1));
 
     // ---- the sort (a submission of its own on the device, or the CPU).
-    PTVK_TRY(m.last_list, m.sort->run(m.ctx, *m.classify, st, f));
+    PTVK_TRY(m.last_list, m.sort->run(m.ctx, *m.classify, classified, st, f));
     m.inputs->write_frame(f);
     PTVK_TRY(VkPipeline fan_pipeline,
              m.fans->pipeline_for(m.ctx, m.fans->frame_variant(cam, st.per_class[5], *m.inputs)));
@@ -255,8 +258,19 @@ Result<std::vector<float>> PtRenderer::read_image() {
 }
 
 Result<PtRenderer::Classification> PtRenderer::read_classification() {
+    const Impl& m = *impl_;
+    std::vector<float> geom, keys;
+    PTVK_CHECK_OK(m.classify->read_back(m.ctx, geom, keys));
+    // Back to mesh tet ids. A tet left out before the classification reads
+    // as the classification writes a transparent tet: zero geometry, NaN key.
     Classification c;
-    PTVK_CHECK_OK(impl_->classify->read_back(impl_->ctx, c.geom, c.keys));
+    c.geom.assign(geom.size(), 0.0f);
+    c.keys.assign(keys.size(), std::numeric_limits<float>::quiet_NaN());
+    for (std::uint32_t i = 0; i < m.inputs->classified_count(); ++i) {
+        const std::uint32_t t = m.inputs->mesh_tet(i);
+        std::copy_n(geom.begin() + 4 * std::size_t(i), 4, c.geom.begin() + 4 * std::size_t(t));
+        c.keys[t] = keys[i];
+    }
     return c;
 }
 

@@ -35,6 +35,9 @@ struct FrameStats {
     double draw_submit_ms = 0;  // CPU clock: draw submit and wait
     double total_ms = 0;      // CPU wall clock of the whole frame
     std::uint32_t visible = 0;
+    // Tets the classification pass covered: the TF's candidates (every tet
+    // unless render.cull_transparent left some out before it ran).
+    std::uint32_t classified = 0;
     // [0] discarded (degenerate projection), [1..4] classes, [5] near
     // plane, [6] transparent (left out: scalar interval in a zero-opacity
     // run of the TF).

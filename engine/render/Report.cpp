@@ -14,6 +14,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
                               {"transparent", st.per_class[6]}};
     return {{"tets", tets},
             {"visible", st.visible},
+            {"classified", st.classified},
             {"classes", classes},
             {"sorter", st.sorter},
             {"draw_path", st.draw_path},

@@ -55,9 +55,15 @@ Result<SceneInputs> SceneInputs::create(const PassContext& ctx, const TetMesh& m
     vk::Device& dev = ctx.dev();
     const std::vector<float> v = device_vertices(mesh, ctx.origin, in.scalar_lo_, in.scalar_hi_, ctx.mutant.raw_scalars);
     PTVK_TRY(in.vertices_, vk::upload_buffer(dev, *ctx.pool, v.data(), v.size() * sizeof(float), kStorage, "mesh"));
-    std::vector<Tet> tets = device_tets(mesh);
-    PTVK_TRY(in.tets_, vk::upload_buffer(dev, *ctx.pool, tets.data(), tets.size() * sizeof(Tet), kStorage, "mesh"));
-    if (keep_tets) in.tets_host_ = std::move(tets);
+    in.device_tets_ = device_tets(mesh);
+    in.keep_tets_ = keep_tets;
+    if (keep_tets) in.tets_host_.resize(in.device_tets_.size());  // filled in place by upload_tets
+    in.u_.resize(mesh.vertex_count());
+    const auto& sv = mesh.scalar();
+    for (std::size_t i = 0; i < in.u_.size(); ++i)
+        in.u_[i] = i < sv.size() ? (sv[i] - in.scalar_lo_) / (in.scalar_hi_ - in.scalar_lo_) : 0.0;
+    // The tets themselves are uploaded with the TF (write_descriptors), in
+    // the order its transparency partition gives.
     const auto table = build_case_table();
     std::uint32_t words[84] = {};  // uvec4[21]
     std::copy(table.begin(), table.end(), words);
@@ -99,7 +105,6 @@ Result<void> SceneInputs::write_descriptors(const PassContext& ctx, vk::Descript
     }
     const VkDescriptorType sb = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ub = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     set.write_buffer(sh::BIND_VERTICES, sb, vertices_);
-    set.write_buffer(sh::BIND_TETS, sb, tets_);
     set.write_buffer(sh::BIND_CASES, ub, cases_);
     set.write_buffer(sh::BIND_FRAME, ub, frame_);
     return success();
@@ -144,11 +149,37 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
         if (set) set->write_buffer(sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tf_opaque_);
     }
     tf_opaque_.write(t.opaque_prefix.data(), runs_bytes);
+    TetPartition partition;
+    if (ctx.scene->render.cull_transparent) {
+        partition = partition_transparent_tets(device_tets_, u_, t);
+    } else {
+        partition.order.resize(device_tets_.size());
+        for (std::uint32_t i = 0; i < partition.order.size(); ++i) partition.order[i] = i;
+        partition.candidates = static_cast<std::uint32_t>(device_tets_.size());
+    }
+    if (!tets_.handle() || partition.order != partition_.order) PTVK_CHECK_OK(upload_tets(ctx, set, std::move(partition)));
+    else partition_ = std::move(partition);
     tf_max_tau_ = 0.0f;
     for (std::uint32_t i = 0; i < n; ++i) tf_max_tau_ = std::max(tf_max_tau_, t.rgba[4 * i + 3]);
     tf_ = tf;
     return vk::upload_image(dev, *ctx.pool, tf_texture_, t.rgba.data(), t.rgba.size() * sizeof(float),
                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+Result<void> SceneInputs::upload_tets(const PassContext& ctx, vk::DescriptorSet* set, TetPartition partition) {
+    std::vector<Tet> tets(device_tets_.size());
+    for (std::size_t i = 0; i < tets.size(); ++i) tets[i] = device_tets_[partition.order[i]];
+    // The previous frame may still read the old buffer (the explorer's TF edits).
+    if (tets_.handle()) ctx.dev().wait_idle();
+    PTVK_TRY(tets_, vk::upload_buffer(ctx.dev(), *ctx.pool, tets.data(), tets.size() * sizeof(Tet), kStorage, "mesh"));
+    if (set) set->write_buffer(sh::BIND_TETS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tets_);
+    // The indexed draw's CPU half reads these in place: same size, same storage.
+    if (keep_tets_) {
+        tets_host_.resize(tets.size());
+        std::copy(tets.begin(), tets.end(), tets_host_.begin());
+    }
+    partition_ = std::move(partition);
+    return success();
 }
 
 static void put_matrix(sh::mat4& dst, const glm::dmat4& src) {
@@ -171,7 +202,7 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     // Transparent tets: a margin of one texel (classify_common.glsl).
     f.tf_cull = {float(tf_.resolution - 1), scene.render.cull_transparent ? 1.0f : 0.0f, 1.0f, 0.0f};
     f.vertex_count = ctx.vertex_count;
-    f.tet_count = ctx.tet_count;
+    f.tet_count = classified_count();
     f.grid_width = ctx.grid_w;
     f.visible_count = 0;
     f.psi_size = scene.render.psi_size;

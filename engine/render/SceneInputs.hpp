@@ -3,12 +3,21 @@
 // table, the per-frame constants, the transfer function's texture with the
 // prefix counts of its zero-opacity texels, and the psi table when the
 // colouring pre-integrates.
+//
+// Transparent tets are left out before the classification sees them: with
+// render.cull_transparent, each TF partitions the tets (TfTexels.hpp,
+// partition_transparent_tets) and the tet buffer is uploaded in that order,
+// candidates first, so the classification grid covers only the candidates
+// (classified_count) and every later pass works on device tet ids of that
+// order. The partition is stable, so candidates keep their relative order and
+// every sort breaks ties exactly as over the whole mesh.
 #pragma once
 
 #include "core/Result.hpp"
 #include "mesh/TetMesh.hpp"
 #include "render/PassContext.hpp"
 #include "scene/Camera.hpp"
+#include "scene/TfTexels.hpp"
 #include "pt/SharedLayout.hpp"
 #include "vk/Buffer.hpp"
 #include "vk/Image.hpp"
@@ -35,14 +44,24 @@ public:
     // The frame's constants for `camera` (visible_count left 0).
     shared::PtFrame frame_constants(const PassContext& ctx, const CameraState& camera) const;
     void write_frame(const shared::PtFrame& f) { frame_.write(&f, sizeof(f)); }
+    // The tets as uploaded, in device order (kept with `keep_tets` only).
     const std::vector<Tet>& host_tets() const { return tets_host_; }
+    // The tets the classification covers this TF: device ids 0 .. n-1.
+    std::uint32_t classified_count() const { return partition_.candidates; }
+    // The mesh's tet id of device tet `i`.
+    std::uint32_t mesh_tet(std::uint32_t i) const { return partition_.order[i]; }
     const Bounds& local_bounds() const { return local_bounds_; }  // the mesh's box, recentred
 
 private:
     Result<void> upload_psi(const PassContext& ctx);
+    Result<void> upload_tets(const PassContext& ctx, vk::DescriptorSet* set, TetPartition partition);
     vk::Buffer vertices_, tets_, cases_, frame_, tf_opaque_;
     vk::Image tf_texture_, psi_texture_;
     vk::Sampler sampler_;
+    std::vector<Tet> device_tets_;  // in mesh order, degenerate tets collapsed
+    std::vector<double> u_;         // each vertex's scalar normalised to the TF domain
+    TetPartition partition_;
+    bool keep_tets_ = false;
     std::vector<Tet> tets_host_;
     TransferFunction tf_;
     float tf_max_tau_ = 0.0f;

@@ -86,10 +86,12 @@ void SortStage::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set
                          gpu_sorter_ ? gpu_sorter_->order() : order_.handle());
 }
 
-void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify) const {
+void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify, std::uint32_t count) const {
+    const std::uint32_t rows = classify.rows_for(count);
+    if (rows == 0) return;
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {classify.grid_w(), classify.grid_h(), 1};
+    region.imageExtent = {classify.grid_w(), rows, 1};
     // The device sort reads the keys where they are copied; the CPU sorters
     // read them (and the indexed draw its case words) from mapped memory.
     std::vector<VkImage> copied{classify.key_image()};
@@ -109,9 +111,21 @@ void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify)
                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st,
-                                   shared::PtFrame& f) {
-    PTVK_TRY(FanDrawList list, gpu_sorter_ ? run_on_device(ctx, classify, st) : run_on_cpu(ctx, classify, st));
+Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                                   FrameStats& st, shared::PtFrame& f) {
+    FanDrawList list;
+    if (count == 0) {
+        // Every tet left out: nothing to sort or draw.
+        st.sorter = std::string(sorter_->name());
+        st.per_class = {};
+        list.indexed = indexed_;
+        list.index_stream = index_stream_;
+    } else if (gpu_sorter_) {
+        PTVK_TRY(list, run_on_device(ctx, classify, count, st));
+    } else {
+        PTVK_TRY(list, run_on_cpu(ctx, classify, count, st));
+    }
+    st.per_class[sh::PT_COUNTER_TRANSPARENT] += ctx.tet_count - count;
     f.visible_count = st.visible;
     return list;
 }
@@ -119,39 +133,42 @@ Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& c
 // Keys -> order -> draw commands on the device, with nothing read back but
 // the counters. Its own submission so the CPU clock times it (lavapipe's
 // timestamps miss compute).
-Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st) {
+Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const ClassifyPass& classify,
+                                             std::uint32_t count, FrameStats& st) {
     PTVK_VK_CHECK(vkResetCommandBuffer(cmd_sort_, 0));
     vk::begin_commands(cmd_sort_);
-    gpu_sorter_->record(cmd_sort_, ctx.tet_count);
+    gpu_sorter_->record(cmd_sort_, count);
     vk::end_commands(cmd_sort_);
     st.sort_ms = vk::submit_and_wait(ctx.dev(), cmd_sort_, fence_);
     classify.counters().read(st.per_class.data(), sizeof(st.per_class));
     st.visible = gpu_sorter_->visible_count();
     st.sorter = std::string(gpu_sorter_->name());
-    // Every chunk: those past the visible tets have zero indices.
+    // Every chunk the sort wrote: those past the visible tets have zero
+    // indices.
     FanDrawList list;
     list.commands = gpu_sorter_->commands();
-    list.draws = (ctx.tet_count + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
+    list.draws = (count + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
     return list;
 }
 
 // Read the keys back, sort, write the order and the draw commands (or the
 // index stream) into mapped memory.
-Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st) {
+Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                                          FrameStats& st) {
     auto t0 = Clock::now();
-    key_readback_.read(keys_host_.data(), VkDeviceSize(ctx.tet_count) * 4);
+    key_readback_.read(keys_host_.data(), VkDeviceSize(count) * 4);
     if (indexed_) {
         // The indexed classification counts nothing on the device: its case
         // words (class bits, or the slot of a tet left out) are read here.
-        case_words_.read(case_host_.data(), VkDeviceSize(ctx.tet_count) * 4);  // the first tet_count texels
+        case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);  // the first `count` texels
         st.per_class = {};
-        for (const std::uint32_t w : case_host_) ++st.per_class[w & sh::PT_CLASS_MASK];
+        for (std::uint32_t i = 0; i < count; ++i) ++st.per_class[case_host_[i] & sh::PT_CLASS_MASK];
     } else {
         classify.counters().read(st.per_class.data(), sizeof(st.per_class));
     }
     st.readback_ms = ms_since(t0);
     t0 = Clock::now();
-    PTVK_CHECK_OK(sorter_->sort(keys_host_, order_host_));
+    PTVK_CHECK_OK(sorter_->sort(std::span<const float>(keys_host_).first(count), order_host_));
     // Stress-suite mutants: one bucket (the visible tets in index order), or
     // the order reversed.
     if (ctx.mutant.one_bucket_sort) std::sort(order_host_.begin(), order_host_.end());

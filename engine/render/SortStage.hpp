@@ -52,18 +52,23 @@ public:
     void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
 
     // In the classification's submission: copies the keys (and case words)
-    // where the sort reads them.
-    void record_copies(VkCommandBuffer cmd, const ClassifyPass& classify) const;
-    // After that submission: sorts, fills `st` (sort times, classes, the
-    // visible count, the sorter's name) and `f.visible_count`, and returns
-    // what the fan draw reads.
-    Result<FanDrawList> run(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st, shared::PtFrame& f);
+    // of device tets 0 .. count-1 where the sort reads them.
+    void record_copies(VkCommandBuffer cmd, const ClassifyPass& classify, std::uint32_t count) const;
+    // After that submission: sorts those `count` tets, fills `st` (sort
+    // times, classes, the visible count, the sorter's name) and
+    // `f.visible_count`, and returns what the fan draw reads. The tets past
+    // `count` were left out before the classification (transparent): they
+    // are counted as such.
+    Result<FanDrawList> run(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count, FrameStats& st,
+                            shared::PtFrame& f);
     Sorter& sorter() { return *sorter_; }
 
 private:
     SortStage() = default;
-    Result<FanDrawList> run_on_device(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st);
-    Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, FrameStats& st);
+    Result<FanDrawList> run_on_device(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                                      FrameStats& st);
+    Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                                   FrameStats& st);
     std::uint32_t write_fan_commands(std::uint32_t visible);
 
     std::unique_ptr<Sorter> sorter_;

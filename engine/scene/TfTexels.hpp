@@ -14,9 +14,11 @@
 // filter at the ends of a zero run cannot leak opacity past the test.
 #pragma once
 
+#include "mesh/TetMesh.hpp"
 #include "scene/Scene.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace ptvk {
@@ -41,5 +43,20 @@ TexelRange texels_read(double x0, double x1, double margin, std::uint32_t n);
 
 // Whether every texel in r has tau == 0 (by the prefix sums).
 bool texels_transparent(const TfTexels& t, TexelRange r);
+
+// The tets that the classification's transparency test could keep, as a
+// stable partition of tet ids: `order` lists the candidates in ascending id,
+// then the tets left out; the first `candidates` entries are what the
+// classification pass needs to see. `u[v]` is vertex v's scalar normalised
+// to the TF domain. A tet is left out only when its texel range is
+// transparent with one texel more margin than classify.frag's
+// tet_is_transparent uses (which the float rounding of u, at most a few
+// ulps, cannot cross), so every tet left out here is one the shader would
+// leave out too, and the image is the same bit for bit.
+struct TetPartition {
+    std::vector<std::uint32_t> order;
+    std::uint32_t candidates = 0;
+};
+TetPartition partition_transparent_tets(std::span<const Tet> tets, std::span<const double> u, const TfTexels& t);
 
 }  // namespace ptvk

@@ -45,6 +45,7 @@ double alpha_sum(const std::vector<float>& px) {
 
 struct CullResult {
     std::uint32_t transparent = 0;
+    std::uint32_t classified = 0;  // with culling: the tets the classification pass saw
     double max_diff = 0, alpha = 0;
 };
 
@@ -59,6 +60,8 @@ CullResult cull_vs_none(vk::Device& device, const TetMesh& mesh, Scene s) {
     EXPECT_TRUE(off.ok()) << off.error().message;
     if (!on.ok() || !off.ok()) return out;
     EXPECT_EQ(off->stats.per_class[6], 0u) << "nothing is culled with cull_transparent off";
+    EXPECT_EQ(off->stats.classified, mesh.tet_count()) << "without culling the classification sees every tet";
+    out.classified = on->stats.classified;
     EXPECT_EQ(on->stats.visible + on->stats.per_class[6], off->stats.visible);
     out.transparent = on->stats.per_class[6];
     for (std::size_t i = 0; i < on->pixels.size(); ++i)
@@ -160,23 +163,32 @@ TEST_F(VkTest, TransferFunctionChangeTurnsACulledTetVisible) {
     EXPECT_GT(alpha_sum(*img), 1.0);
 }
 
-// A grid under a TF whose low third is transparent (the issue-14 W2 TF on
+// A grid under a TF whose low third is transparent (the W2 workload's TF on
 // a small mesh): most tets are culled, and the image is the same, for both
-// draws and both colourings.
+// draws, both colourings and the device sort. Most are left out before the
+// classification runs (the TF's partition), the rest by its own test.
 TEST_F(VkTest, CullingAGridChangesNoPixel) {
     GridGenerator g;
     g.cells = {12, 11, 10};
     g.field = GeneratorField::Blobs;
     const TetMesh mesh = generate_grid(g);
-    for (DrawPath d : {DrawPath::Indexed, DrawPath::Pull})
+    struct Config {
+        DrawPath draw;
+        const char* sort;
+    };
+    for (const Config cfg : {Config{DrawPath::Indexed, "radix"}, Config{DrawPath::Pull, "radix"},
+                             Config{DrawPath::Pull, "gpu-radix"}})
         for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
             Scene s = basic_scene(64, 64, c);
-            s.render.draw = d;
+            s.render.draw = cfg.draw;
+            s.render.sort = cfg.sort;
             s.tf.points = {{0.0, {0.1, 0.2, 1.0}, 0.0}, {0.35, {0.1, 0.2, 1.0}, 0.0}, {0.6, {0.1, 1.0, 0.3}, 2.0},
                            {1.0, {1.0, 0.15, 0.1}, 6.0}};
             const CullResult r = cull_vs_none(*device, mesh, s);
-            EXPECT_GT(r.transparent, mesh.tet_count() / 4) << draw_path_name(d) << ", " << colouring_name(c);
-            EXPECT_EQ(r.max_diff, 0.0) << draw_path_name(d) << ", " << colouring_name(c);
+            const std::string what = std::string(draw_path_name(cfg.draw)) + ", " + cfg.sort + ", " + colouring_name(c);
+            EXPECT_GT(r.transparent, mesh.tet_count() / 4) << what;
+            EXPECT_LT(r.classified, mesh.tet_count() - r.transparent / 2) << what << ": most culled tets never classified";
+            EXPECT_EQ(r.max_diff, 0.0) << what;
             EXPECT_GT(r.alpha, 10.0);
         }
 }
