@@ -1,5 +1,9 @@
 #include "scene/GltfScene.hpp"
 
+#include "scene/GltfBuffers.hpp"
+#include "scene/GltfElement.hpp"
+#include "scene/GltfGlb.hpp"
+#include "scene/GltfPrecheck.hpp"
 #include "core/FileBytes.hpp"
 
 // TinyGLTF is the Debian shared library: the header declares it, and
@@ -37,10 +41,10 @@ namespace {
 
 using json = nlohmann::json;
 
-// TinyGLTF converts `extras` and `extensions` into its Value tree
-// recursively, so deeply nested JSON would overflow the stack there; no real
-// glTF comes near this depth.
-constexpr std::size_t k_max_json_depth = 128;
+using gltf::at;
+using gltf::element_error;
+using gltf::GlbParts;
+
 // Output cap: one node may instance a large mesh many times, so the output
 // is bounded by this rather than by the file size (flat normals store 3
 // vertices a triangle: about 160 bytes each).
@@ -50,328 +54,6 @@ constexpr std::uint64_t k_max_triangles = std::uint64_t(1) << 22;
 constexpr std::uint64_t k_max_primitive_instances = std::uint64_t(1) << 20;
 constexpr std::uint64_t k_max_track_poses = std::uint64_t(1) << 18;
 
-std::string at(std::string_view what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
-
-// A file's string quoted in a message, cut short (a URI may be megabytes).
-std::string quote(const std::string& s) { return "'" + (s.size() > 80 ? s.substr(0, 80) + "..." : s) + "'"; }
-
-Error element_error(const std::string& file, const std::string& element, const std::string& msg) {
-    return Error::in_file(file, element + ": " + msg);
-}
-
-// ------------------------------------------------------------ before TinyGLTF
-
-Result<void> check_json_depth(std::string_view text, const std::string& name, std::size_t line_base) {
-    std::size_t depth = 0;
-    std::size_t line = line_base;
-    bool in_string = false;
-    bool escaped = false;
-    for (const char ch : text) {
-        if (ch == '\n') ++line;
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (ch == '\\') escaped = true;
-            else if (ch == '"') in_string = false;
-            continue;
-        }
-        if (ch == '"') {
-            in_string = true;
-        } else if (ch == '[' || ch == '{') {
-            if (++depth > k_max_json_depth)
-                return Error::at_line(name, line,
-                                      "JSON nested deeper than " + std::to_string(k_max_json_depth) + " levels");
-        } else if ((ch == ']' || ch == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return success();
-}
-
-std::uint32_t read_u32le(std::string_view bytes, std::size_t offset) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, bytes.data() + offset, 4);
-    return v;
-}
-
-std::string hex32(std::uint32_t v) {
-    static const char* digits = "0123456789ABCDEF";
-    std::string s = "0x";
-    for (int shift = 28; shift >= 0; shift -= 4) s += digits[(v >> shift) & 0xFu];
-    return s;
-}
-
-struct GlbParts {
-    std::string_view json;
-    bool has_bin = false;
-    std::uint64_t bin_size = 0;
-};
-
-// The GLB container (glTF 2.0 §4.4): a 12-byte header (magic, version,
-// length), then chunks of (length, type, data), the first JSON, an optional
-// second BIN. Checked here with byte offsets before TinyGLTF sees it.
-Result<GlbParts> parse_glb(std::string_view bytes, const std::string& name) {
-    constexpr std::uint32_t magic_gltf = 0x46546C67u;  // "glTF"
-    constexpr std::uint32_t chunk_json = 0x4E4F534Au;  // "JSON"
-    constexpr std::uint32_t chunk_bin = 0x004E4942u;   // "BIN\0"
-    const std::uint64_t size = bytes.size();
-    if (size < 12)
-        return Error::at_byte(name, 0, "too short for a GLB header (12 bytes); the file has " + std::to_string(size));
-    if (read_u32le(bytes, 0) != magic_gltf)
-        return Error::at_byte(name, 0, "not a GLB file: the magic is not 'glTF'");
-    const std::uint32_t version = read_u32le(bytes, 4);
-    if (version != 2) return Error::at_byte(name, 4, "GLB version " + std::to_string(version) + "; only 2 is supported");
-    const std::uint32_t length = read_u32le(bytes, 8);
-    if (length != size)
-        return Error::at_byte(name, 8, "the header says " + std::to_string(length) + " bytes but the file holds " +
-                                           std::to_string(size) + " (glTF 2.0 §4.4.2)");
-    if (size < 20) return Error::at_byte(name, 12, "no JSON chunk after the header");
-    const std::uint32_t json_length = read_u32le(bytes, 12);
-    const std::uint32_t json_type = read_u32le(bytes, 16);
-    if (json_type != chunk_json)
-        return Error::at_byte(name, 16, "the first chunk has type " + hex32(json_type) + ", not JSON (0x4E4F534A)");
-    if (json_length == 0) return Error::at_byte(name, 12, "the JSON chunk is empty");
-    if (json_length > size - 20)
-        return Error::at_byte(name, 12, "the JSON chunk's " + std::to_string(json_length) +
-                                            " bytes run past the end of the file (" + std::to_string(size - 20) +
-                                            " left)");
-    if (json_length % 4 != 0)
-        return Error::at_byte(name, 12, "the JSON chunk length " + std::to_string(json_length) +
-                                            " is not a multiple of 4 (chunks are 4-byte aligned, §4.4.3.1)");
-    GlbParts parts;
-    parts.json = bytes.substr(20, json_length);
-    const std::uint64_t off = 20 + std::uint64_t(json_length);
-    if (off == size) return parts;
-    if (size - off < 8) return Error::at_byte(name, off, "a truncated chunk header after the JSON chunk");
-    const std::uint32_t bin_length = read_u32le(bytes, static_cast<std::size_t>(off));
-    const std::uint32_t bin_type = read_u32le(bytes, static_cast<std::size_t>(off + 4));
-    // §4.4.3.1 says unknown chunks are to be ignored, but TinyGLTF rejects
-    // any second chunk that is not BIN, so say so precisely.
-    if (bin_type != chunk_bin)
-        return Error::at_byte(name, off + 4,
-                              "the second chunk has type " + hex32(bin_type) + "; only BIN (0x004E4942) is supported");
-    if (bin_length == 0) return Error::at_byte(name, off, "the BIN chunk is empty");
-    if (bin_length > size - off - 8)
-        return Error::at_byte(name, off, "the BIN chunk's " + std::to_string(bin_length) +
-                                             " bytes run past the end of the file (" +
-                                             std::to_string(size - off - 8) + " left)");
-    if (bin_length % 4 != 0)
-        return Error::at_byte(name, off, "the BIN chunk length " + std::to_string(bin_length) +
-                                             " is not a multiple of 4 (§4.4.3.1)");
-    parts.has_bin = true;
-    parts.bin_size = bin_length;
-    return parts;
-}
-
-// The URI decoding TinyGLTF applies to buffer URIs (dlib::urldecode, which
-// also maps '+' to a space), so the file checked here is the file it opens.
-Result<std::string> decode_uri(const std::string& uri, const std::string& file, const std::string& element) {
-    const auto hex = hex_digit_value;
-    std::string out;
-    for (std::size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '+') {
-            out += ' ';
-        } else if (uri[i] == '%') {
-            if (i + 2 >= uri.size() || hex(uri[i + 1]) < 0 || hex(uri[i + 2]) < 0)
-                return element_error(file, element, "uri " + quote(uri) + " has a malformed percent escape");
-            out += static_cast<char>(hex(uri[i + 1]) * 16 + hex(uri[i + 2]));
-            i += 2;
-        } else {
-            out += uri[i];
-        }
-    }
-    return out;
-}
-
-bool is_base64_char(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '+' || c == '/';
-}
-
-// Buffers are where a missing file or a wrong length shows up; TinyGLTF's
-// own messages for these name neither the buffer nor (for data URIs) stay
-// short, so each buffer is checked here against what TinyGLTF will demand
-// (exact byteLength, glTF 2.0 §3.6.1.1 and §4.4.3.3). Returns the canonical
-// paths of the external buffer files, the only files TinyGLTF may open.
-Result<std::set<std::string>> check_buffers(const json& root, const std::string& file,
-                                            const std::filesystem::path& base_dir, const GlbParts* glb) {
-    std::set<std::string> files;
-    const auto it = root.find("buffers");
-    if (it == root.end()) return files;
-    if (!it->is_array()) return element_error(file, "buffers", "is not an array");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-        const json& b = (*it)[i];
-        const std::string el = at("buffers", i);
-        if (!b.is_object()) return element_error(file, el, "is not a JSON object");
-        const auto len_it = b.find("byteLength");
-        if (len_it == b.end() || !len_it->is_number_integer() || len_it->get<std::int64_t>() < 1)
-            return element_error(file, el, "byteLength is missing or not a positive integer");
-        const std::uint64_t byte_length = static_cast<std::uint64_t>(len_it->get<std::int64_t>());
-        const auto uri_it = b.find("uri");
-        if (uri_it == b.end()) {
-            if (glb != nullptr && i == 0) {
-                if (!glb->has_bin) return element_error(file, el, "has no uri and the GLB has no BIN chunk");
-                if (byte_length > glb->bin_size)
-                    return element_error(file, el, "byteLength " + std::to_string(byte_length) +
-                                                       " exceeds the GLB's BIN chunk (" +
-                                                       std::to_string(glb->bin_size) + " bytes)");
-                continue;
-            }
-            return element_error(file, el, "has no uri (only buffers[0] of a .glb may use the BIN chunk, §4.4.3.3)");
-        }
-        if (!uri_it->is_string()) return element_error(file, el, "uri is not a string");
-        const std::string uri = uri_it->get<std::string>();
-        if (uri.rfind("data:", 0) == 0) {
-            static const std::string prefixes[] = {"data:application/octet-stream;base64,",
-                                                   "data:application/gltf-buffer;base64,"};
-            std::size_t start = std::string::npos;
-            for (const std::string& p : prefixes)
-                if (uri.rfind(p, 0) == 0) start = p.size();
-            if (start == std::string::npos)
-                return element_error(file, el,
-                                     "a data: URI must be base64 application/octet-stream or application/gltf-buffer");
-            std::size_t chars = 0;
-            std::size_t padding = 0;
-            for (std::size_t k = start; k < uri.size(); ++k) {
-                const char c = uri[k];
-                if (c == '=' && padding < 2) {
-                    ++padding;
-                } else if (padding == 0 && is_base64_char(c)) {
-                    ++chars;
-                } else {
-                    return element_error(file, el,
-                                         "the data: URI has a character that is not base64 at position " +
-                                             std::to_string(k));
-                }
-            }
-            if (chars % 4 == 1) return element_error(file, el, "the data: URI's base64 text is truncated");
-            const std::uint64_t decoded = std::uint64_t(chars) / 4 * 3 + (chars % 4 == 0 ? 0 : chars % 4 - 1);
-            if (decoded != byte_length)
-                return element_error(file, el, "the data: URI decodes to " + std::to_string(decoded) +
-                                                   " bytes but byteLength is " + std::to_string(byte_length));
-            continue;
-        }
-        const std::size_t colon = uri.find(':');
-        if (!uri.empty() && (uri[0] == '/' || uri[0] == '\\' || (colon != std::string::npos && colon < uri.find('/'))))
-            return element_error(file, el, "uri " + quote(uri) + " is not a relative file reference");
-        if (uri.empty()) return element_error(file, el, "uri is empty");
-        if (base_dir.empty())
-            return element_error(file, el, "names the file " + quote(uri) + ", but there is no folder to look in");
-        PTVK_TRY(const std::string decoded, decode_uri(uri, file, el));
-        const std::filesystem::path p = base_dir / decoded;
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(p, ec))
-            return element_error(file, el, "file " + quote(uri) + " not found (looked for " + quote(p.string()) + ")");
-        const std::uintmax_t size = std::filesystem::file_size(p, ec);
-        if (ec) return element_error(file, el, "cannot read the size of " + quote(p.string()) + ": " + ec.message());
-        if (size != byte_length)
-            return element_error(file, el, quote(uri) + " holds " + std::to_string(size) + " bytes but byteLength is " +
-                                               std::to_string(byte_length));
-        const std::filesystem::path canon = std::filesystem::weakly_canonical(p, ec);
-        if (ec) return element_error(file, el, "cannot resolve " + quote(p.string()) + ": " + ec.message());
-        files.insert(canon.string());
-    }
-    return files;
-}
-
-// An optional (or required) integer member in [lo, hi].
-Result<void> check_int(const json& obj, const char* key, bool required, std::int64_t lo, std::int64_t hi,
-                       const std::string& file, const std::string& el) {
-    const auto it = obj.find(key);
-    if (it == obj.end()) {
-        if (required) return element_error(file, el, std::string(key) + " is missing");
-        return success();
-    }
-    if (!it->is_number_integer()) return element_error(file, el, std::string(key) + " is not an integer");
-    // Unsigned JSON integers above INT64_MAX are out of every range here.
-    const bool big = it->is_number_unsigned() && it->get<std::uint64_t>() > std::uint64_t(hi);
-    const std::int64_t v = big ? hi : it->get<std::int64_t>();
-    if (big || v < lo || v > hi)
-        return element_error(file, el, std::string(key) + " " + it->dump() + " is outside [" + std::to_string(lo) +
-                                           ", " + std::to_string(hi) + "]");
-    return success();
-}
-
-// What TinyGLTF would reject without naming the element, or accept
-// while silently dropping data, checked on the JSON first.
-Result<void> check_json_elements(const json& root, const std::string& file) {
-    constexpr std::int64_t k_huge = std::numeric_limits<std::int64_t>::max();
-    auto count_of = [&root](const char* key) -> std::int64_t {
-        const auto it = root.find(key);
-        return it != root.end() && it->is_array() ? static_cast<std::int64_t>(it->size()) : 0;
-    };
-    // Indices into another array are in range: TinyGLTF checks some of
-    // them with messages that do not say which element refers.
-    const std::int64_t n_buffers = count_of("buffers");
-    const std::int64_t n_views = count_of("bufferViews");
-    // §3.6.1.2 buffer views and §3.6.2.1 accessors: the members their
-    // ranges are computed from.
-    if (const auto views = root.find("bufferViews"); views != root.end() && views->is_array()) {
-        for (std::size_t i = 0; i < views->size(); ++i) {
-            const json& v = (*views)[i];
-            const std::string el = at("bufferViews", i);
-            if (!v.is_object()) return element_error(file, el, "is not a JSON object");
-            PTVK_CHECK_OK(check_int(v, "buffer", true, 0, n_buffers - 1, file, el));
-            PTVK_CHECK_OK(check_int(v, "byteLength", true, 1, k_huge, file, el));
-            PTVK_CHECK_OK(check_int(v, "byteOffset", false, 0, k_huge, file, el));
-            PTVK_CHECK_OK(check_int(v, "byteStride", false, 4, 252, file, el));
-            if (const auto st = v.find("byteStride"); st != v.end() && st->get<std::int64_t>() % 4 != 0)
-                return element_error(file, el, "byteStride " + st->dump() + " is not a multiple of 4");
-        }
-    }
-    if (const auto accs = root.find("accessors"); accs != root.end() && accs->is_array()) {
-        static const std::set<std::string> types = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
-        for (std::size_t i = 0; i < accs->size(); ++i) {
-            const json& a = (*accs)[i];
-            const std::string el = at("accessors", i);
-            if (!a.is_object()) return element_error(file, el, "is not a JSON object");
-            PTVK_CHECK_OK(check_int(a, "bufferView", false, 0, n_views - 1, file, el));
-            PTVK_CHECK_OK(check_int(a, "byteOffset", false, 0, k_huge, file, el));
-            PTVK_CHECK_OK(check_int(a, "componentType", true, 5120, 5126, file, el));
-            PTVK_CHECK_OK(check_int(a, "count", true, 1, k_huge, file, el));
-            const auto t = a.find("type");
-            if (t == a.end() || !t->is_string() || types.count(t->get<std::string>()) == 0)
-                return element_error(file, el, "type is missing or not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4");
-        }
-    }
-    // §3.5.3: a node has either a matrix or TRS properties; TinyGLTF keeps
-    // the matrix and drops the others without a word.
-    if (const auto nodes = root.find("nodes"); nodes != root.end() && nodes->is_array()) {
-        for (std::size_t i = 0; i < nodes->size(); ++i) {
-            const json& n = (*nodes)[i];
-            if (n.is_object() && n.contains("matrix") &&
-                (n.contains("translation") || n.contains("rotation") || n.contains("scale")))
-                return element_error(file, at("nodes", i),
-                                     "has both a matrix and translation/rotation/scale (glTF 2.0 §3.5.3)");
-        }
-    }
-    // An index accessor that does not exist: TinyGLTF's message names
-    // neither the mesh nor the primitive.
-    const auto meshes = root.find("meshes");
-    if (meshes == root.end() || !meshes->is_array()) return success();
-    const auto accessors = root.find("accessors");
-    const std::size_t n_accessors = (accessors != root.end() && accessors->is_array()) ? accessors->size() : 0;
-    for (std::size_t m = 0; m < meshes->size(); ++m) {
-        const json& mesh = (*meshes)[m];
-        if (!mesh.is_object()) continue;
-        const auto prims = mesh.find("primitives");
-        if (prims == mesh.end() || !prims->is_array()) continue;
-        for (std::size_t p = 0; p < prims->size(); ++p) {
-            const json& prim = (*prims)[p];
-            if (!prim.is_object()) continue;
-            const auto ind = prim.find("indices");
-            if (ind == prim.end() || !ind->is_number_integer()) continue;
-            const std::int64_t a = ind->get<std::int64_t>();
-            const std::string el = at("meshes", m) + "." + at("primitives", p) + ".indices";
-            if (a < 0 || static_cast<std::uint64_t>(a) >= n_accessors)
-                return element_error(file, el, "accessor " + std::to_string(a) + " does not exist (" +
-                                                   std::to_string(n_accessors) + " accessors)");
-            const json& acc = (*accessors)[static_cast<std::size_t>(a)];
-            if (acc.is_object() && !acc.contains("bufferView"))
-                return element_error(file, el + ": " + at("accessors", static_cast<std::size_t>(a)),
-                                     "has no bufferView (an all-zero index accessor is not supported)");
-        }
-    }
-    return success();
-}
 
 // ------------------------------------------------------------ TinyGLTF glue
 
@@ -1371,11 +1053,11 @@ Result<GltfScene> parse_gltf(std::string_view bytes, const std::string& name, co
     GlbParts glb;
     std::string_view json_text = bytes;
     if (binary) {
-        PTVK_TRY(glb, parse_glb(bytes, name));
+        PTVK_TRY(glb, gltf::parse_glb(bytes, name));
         json_text = glb.json;
     }
     const std::string where = binary ? "the JSON chunk: " : "";
-    PTVK_CHECK_OK(check_json_depth(json_text, name, 1));
+    PTVK_CHECK_OK(gltf::check_json_depth(json_text, name, 1));
     json root;
     try {
         root = json::parse(json_text.begin(), json_text.end());
@@ -1390,8 +1072,8 @@ Result<GltfScene> parse_gltf(std::string_view bytes, const std::string& name, co
     std::error_code ec;
     const std::filesystem::path base = base_dir.empty() ? base_dir : std::filesystem::absolute(base_dir, ec);
     if (ec) return Error::in_file(name, "cannot resolve the folder " + base_dir.string() + ": " + ec.message());
-    PTVK_TRY(std::set<std::string> files, check_buffers(root, name, base, binary ? &glb : nullptr));
-    PTVK_CHECK_OK(check_json_elements(root, name));
+    PTVK_TRY(std::set<std::string> files, gltf::check_buffers(root, name, base, binary ? &glb : nullptr));
+    PTVK_CHECK_OK(gltf::check_json_elements(root, name));
 
     FsContext ctx{std::move(files)};
     tinygltf::TinyGLTF gltf;
