@@ -4,10 +4,10 @@
 // and the animations that move those cameras.
 //
 // TinyGLTF parses the JSON and the buffers; everything ptvk then reads is
-// checked here first (every accessor and buffer view range against its
-// buffer, every index against the vertex count, every node reference and
-// the hierarchy itself), so a bad file is an Error naming the file and the
-// glTF element, e.g.
+// checked first (every accessor and buffer view range against its buffer,
+// every index against the vertex count, every node reference and the
+// hierarchy itself; GltfScene.cpp lists the reader's parts), so a bad file
+// is an Error naming the file and the glTF element, e.g.
 //   scene.gltf: meshes[0].primitives[1]: mode 1 (lines) is not supported; ...
 // Nothing here touches Vulkan; the opaque pass consumes GltfMesh.
 #pragma once
