@@ -48,36 +48,41 @@ std::int64_t count_of(const json& root, const char* key) {
     return a != nullptr ? static_cast<std::int64_t>(a->size()) : 0;
 }
 
+// check(element, "key[i]") on every element of the top-level array
+// `key`, each of which must be an object.
+template <class Check>
+Result<void> check_objects(const json& root, const char* key, const std::string& file, Check check) {
+    const json* array = top_array(root, key);
+    if (array == nullptr) return success();
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const json& e = (*array)[i];
+        const std::string el = at(key, i);
+        if (!e.is_object()) return element_error(file, el, "is not a JSON object");
+        PTVK_CHECK_OK(check(e, el));
+    }
+    return success();
+}
+
 // §3.6.1.2 buffer views: the members their ranges are computed from, and
 // the buffer they index.
 Result<void> check_buffer_views(const json& root, const std::string& file) {
-    const json* views = top_array(root, "bufferViews");
-    if (views == nullptr) return success();
     const std::int64_t n_buffers = count_of(root, "buffers");
-    for (std::size_t i = 0; i < views->size(); ++i) {
-        const json& v = (*views)[i];
-        const std::string el = at("bufferViews", i);
-        if (!v.is_object()) return element_error(file, el, "is not a JSON object");
+    return check_objects(root, "bufferViews", file, [&](const json& v, const std::string& el) -> Result<void> {
         PTVK_CHECK_OK(check_int(v, "buffer", true, 0, n_buffers - 1, file, el));
         PTVK_CHECK_OK(check_int(v, "byteLength", true, 1, k_huge, file, el));
         PTVK_CHECK_OK(check_int(v, "byteOffset", false, 0, k_huge, file, el));
         PTVK_CHECK_OK(check_int(v, "byteStride", false, 4, 252, file, el));
         if (const auto st = v.find("byteStride"); st != v.end() && st->get<std::int64_t>() % 4 != 0)
             return element_error(file, el, "byteStride " + st->dump() + " is not a multiple of 4");
-    }
-    return success();
+        return success();
+    });
 }
 
 // §3.6.2.1 accessors: likewise, and the type names TinyGLTF knows.
 Result<void> check_accessors(const json& root, const std::string& file) {
-    const json* accs = top_array(root, "accessors");
-    if (accs == nullptr) return success();
     static const std::set<std::string> types = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
     const std::int64_t n_views = count_of(root, "bufferViews");
-    for (std::size_t i = 0; i < accs->size(); ++i) {
-        const json& a = (*accs)[i];
-        const std::string el = at("accessors", i);
-        if (!a.is_object()) return element_error(file, el, "is not a JSON object");
+    return check_objects(root, "accessors", file, [&](const json& a, const std::string& el) -> Result<void> {
         PTVK_CHECK_OK(check_int(a, "bufferView", false, 0, n_views - 1, file, el));
         PTVK_CHECK_OK(check_int(a, "byteOffset", false, 0, k_huge, file, el));
         PTVK_CHECK_OK(check_int(a, "componentType", true, 5120, 5126, file, el));
@@ -85,8 +90,8 @@ Result<void> check_accessors(const json& root, const std::string& file) {
         const auto t = a.find("type");
         if (t == a.end() || !t->is_string() || types.count(t->get<std::string>()) == 0)
             return element_error(file, el, "type is missing or not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4");
-    }
-    return success();
+        return success();
+    });
 }
 
 // §3.5.3: a node has either a matrix or TRS properties; TinyGLTF keeps
