@@ -1,8 +1,44 @@
 #include "scene/SceneContext.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace ptvk {
+
+namespace {
+
+// "'a', 'b'" for an error that lists what the file has, or "none".
+std::string quoted_list(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + ("'" + n + "'");
+    return out.empty() ? "none" : out;
+}
+
+Result<std::size_t> find_context_camera(const GltfScene& gltf, const ContextDesc& d, const std::string& where) {
+    if (const std::optional<std::size_t> camera = gltf.find_camera(d.camera)) return *camera;
+    std::vector<std::string> names;
+    for (const auto& cam : gltf.cameras) names.push_back(cam.name);
+    return Error{where + ".camera: " + d.gltf.string() + " has no camera named '" + d.camera + "' (it has: " +
+                 quoted_list(names) + ")"};
+}
+
+// The track of `camera` with the animation's name (the last, if several).
+Result<std::size_t> find_context_track(const GltfScene& gltf, const ContextDesc& d, std::size_t camera,
+                                       const std::string& where) {
+    std::optional<std::size_t> track;
+    for (std::size_t i = 0; i < gltf.camera_tracks.size(); ++i)
+        if (gltf.camera_tracks[i].camera == camera && gltf.camera_tracks[i].animation_name == d.animation) track = i;
+    if (track) return *track;
+    std::vector<std::string> names;
+    for (const auto& t : gltf.camera_tracks)
+        if (t.camera == camera) names.push_back(t.animation_name);
+    return Error{where + ".animation: no animation named '" + d.animation + "' moves camera '" + d.camera + "' in " +
+                 d.gltf.string() + " (animations of that camera: " + quoted_list(names) + ")"};
+}
+
+}  // namespace
 
 Result<SceneContext> load_scene_context(const Scene& scene) {
     SceneContext c;
@@ -13,26 +49,11 @@ Result<SceneContext> load_scene_context(const Scene& scene) {
     const GltfScene& gltf = *c.gltf;
     const std::string where = (scene.path.empty() ? std::string("scene") : scene.path.string()) + ": $.context";
     if (!d.camera.empty()) {
-        c.camera = gltf.find_camera(d.camera);
-        if (!c.camera) {
-            std::string names;
-            for (const auto& cam : gltf.cameras) names += (names.empty() ? "" : ", ") + ("'" + cam.name + "'");
-            return Error{where + ".camera: " + d.gltf.string() + " has no camera named '" + d.camera +
-                         "' (it has: " + (names.empty() ? "none" : names) + ")"};
-        }
+        PTVK_TRY(c.camera, find_context_camera(gltf, d, where));
     }
+    // The scene reader refuses an animation without a camera.
     if (!d.animation.empty()) {
-        for (std::size_t i = 0; i < gltf.camera_tracks.size(); ++i)
-            if (gltf.camera_tracks[i].camera == *c.camera && gltf.camera_tracks[i].animation_name == d.animation)
-                c.track = i;
-        if (!c.track) {
-            std::string names;
-            for (const auto& t : gltf.camera_tracks)
-                if (t.camera == *c.camera) names += (names.empty() ? "" : ", ") + ("'" + t.animation_name + "'");
-            return Error{where + ".animation: no animation named '" + d.animation + "' moves camera '" + d.camera +
-                         "' in " + d.gltf.string() + " (animations of that camera: " +
-                         (names.empty() ? "none" : names) + ")"};
-        }
+        PTVK_TRY(c.track, find_context_track(gltf, d, *c.camera, where));
     }
     c.geometry = d.geometry && !gltf.meshes.empty();
     return c;
