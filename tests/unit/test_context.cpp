@@ -1,4 +1,4 @@
-// glTF context geometry and cameras (issue 8): an opaque quad cuts a slab
+// glTF context geometry and cameras: an opaque quad cuts a slab
 // of tets at its exact depth (analytic: the covered half shows
 // 1 - exp(-tau d_front) of volume over the surface), a glTF camera gives
 // the image of the same camera written in the scene, an animation of N
