@@ -8,6 +8,7 @@
 #include <bit>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace ptvk::gltf {
 
@@ -80,6 +81,17 @@ T load(const unsigned char* p) {
     return v;
 }
 
+// An integer component; normalised integers map as glTF 2.0 §3.11 lists
+// for rotations: c / (2^n - 1) for unsigned types, max(c / (2^(n-1) - 1), -1)
+// for signed ones.
+template <class T>
+double integer_component(const unsigned char* p, bool normalized) {
+    const double v = load<T>(p);
+    if (!normalized) return v;
+    const double r = v / double(std::numeric_limits<T>::max());
+    return std::is_signed_v<T> ? std::max(r, -1.0) : r;
+}
+
 // The accessor's own members against its user's rule.
 Result<void> check_accessor_kind(const GltfSource& src, const tinygltf::Accessor& a, const std::string& el,
                                  const AccessorRule& rule) {
@@ -123,28 +135,14 @@ Result<const std::vector<unsigned char>*> view_buffer(const GltfSource& src, con
 
 }  // namespace
 
-// Normalised integers map as glTF 2.0 §3.11 lists for rotations:
-// max(c / (2^(n-1) - 1), -1) for signed types, c / (2^n - 1) for unsigned.
 double AccessorView::component(std::size_t i, std::size_t c) const {
     const unsigned char* p = base + i * stride + c * comp_size;
     switch (component_type) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: return static_cast<double>(load<float>(p));
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
-            const double v = load<std::int8_t>(p);
-            return normalized ? std::max(v / 127.0, -1.0) : v;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-            const double v = load<std::uint8_t>(p);
-            return normalized ? v / 255.0 : v;
-        }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-            const double v = load<std::int16_t>(p);
-            return normalized ? std::max(v / 32767.0, -1.0) : v;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            const double v = load<std::uint16_t>(p);
-            return normalized ? v / 65535.0 : v;
-        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return integer_component<std::int8_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return integer_component<std::uint8_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: return integer_component<std::int16_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return integer_component<std::uint16_t>(p, normalized);
         default: return double(load<std::uint32_t>(p));  // UNSIGNED_INT, the only other type a view admits
     }
 }
