@@ -1,14 +1,16 @@
 // Psi (Moreland & Angel 2004 partial pre-integration), erfcx, Dawson and the
 // 512^2 Psi table: closed forms against independent references (long-double
-// erfc, adaptive Gauss-Legendre quadrature), the published table values from
-// notes/algorithm.md, and the table's orientation (PTINT's transposition).
+// erfc, adaptive Gauss-Legendre quadrature), six entries of the classic
+// 512^2 table as they are usually quoted (truncated to 7 decimals, checked
+// below against the closed form), and the table's orientation: row = front
+// depth, column = back (PTINT, the authors' code, samples its table with the
+// axes swapped).
 #include "QuadratureSupport.hpp"
 
 #include "pt/PsiTable.hpp"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -203,15 +205,14 @@ const PsiTable& table512() {
     return t;
 }
 
-TEST(PsiTableTest, BuildsFastAndHasTheRightShape) {
-    const auto t0 = std::chrono::steady_clock::now();
+// Two separate builds give the same bits (no uninitialised entries, no
+// order-dependent threading), size x size of them.
+TEST(PsiTableTest, HasTheRightShapeAndIsDeterministic) {
     const PsiTable t(512);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("PsiTable(512) built in %.1f ms\n", ms);
-    RecordProperty("build_ms", std::to_string(ms));
     EXPECT_EQ(t.size(), 512u);
     EXPECT_EQ(t.data().size(), 512u * 512u);
-    EXPECT_EQ(t.data(), table512().data());  // deterministic
+    EXPECT_EQ(t.data(), table512().data());
+    EXPECT_EQ(PsiTable(0).data(), std::vector<float>{1.0f}) << "size 0 is treated as 1";
 }
 
 TEST(PsiTableTest, PublishedValues) {
@@ -338,7 +339,7 @@ TEST(PsiTableTest, LookupIsAccurateOverTheWholeRangeIncludingTheTail) {
         }
 }
 
-// Gap 2 of issue 15: with a transparent front and b >> 511 the table alone
+// Why the tail exists: with a transparent front and b >> 511 the table alone
 // clamps to Psi(0, 511) = 0.055 while Psi(0, 5000) = sqrt(pi / 10000) =
 // 0.0177; the tail gets it right.
 TEST(PsiTableTest, TailReplacesTheClampPastTheTableEdge) {
