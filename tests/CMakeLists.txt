@@ -74,6 +74,9 @@ endforeach()
 
 # Benchmarks print figures and are never run as tests (timings are not
 # asserted); they are built so they cannot rot.
-add_executable(ptvk_bench_sorter ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sorter.cpp)
-target_compile_options(ptvk_bench_sorter PRIVATE ${PTVK_WARNINGS})
-target_link_libraries(ptvk_bench_sorter PRIVATE ptvk_engine)
+foreach(bench sorter reference)
+  add_executable(ptvk_bench_${bench} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_${bench}.cpp)
+  target_compile_options(ptvk_bench_${bench} PRIVATE ${PTVK_WARNINGS})
+  target_compile_definitions(ptvk_bench_${bench} PRIVATE PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(ptvk_bench_${bench} PRIVATE ptvk_engine)
+endforeach()

@@ -2,7 +2,8 @@
 // slabs (homogeneous, two separated slabs, a TF step, the camera inside), a
 // single tet against an independent adaptive quadrature of the
 // emission-absorption integral, the BVH against brute force, determinism
-// across thread counts, the cache key, and a timing (printed, not asserted).
+// across thread counts and the cache key. Its speed is a benchmark,
+// tests/bench/bench_reference.cpp, never a test.
 #include "QuadratureSupport.hpp"
 
 #include "mesh/Generators.hpp"
@@ -13,9 +14,7 @@
 #include <glm/mat3x3.hpp>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -615,23 +614,6 @@ TEST(ReferenceCacheKey, StableAndSensitive) {
     keys.push_back(reference_cache_key(m2, tf, cam, opt));
     for (std::size_t i = 0; i < keys.size(); ++i)
         for (std::size_t j = i + 1; j < keys.size(); ++j) EXPECT_NE(keys[i], keys[j]) << i << " vs " << j;
-}
-
-// (g) Timing of the default scene's mesh at 128^2 (printed, not asserted:
-// this binary may be built with sanitizers).
-TEST(ReferenceRender, TimingDefaultGrid128) {
-    const TetMesh mesh = default_grid();
-    const TransferFunction tf = default_tf(mesh);
-    const CameraDesc d = default_camera();
-    const CameraState cam = make_camera(d, mesh.bounds(), mesh.bounds().center(), 1.0);
-    for (unsigned threads : {1u, 0u}) {
-        const auto t0 = std::chrono::steady_clock::now();
-        auto img = render_reference(mesh, tf, cam, mesh.bounds().center(), options(128, 128, threads));
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        ASSERT_TRUE(img.ok());
-        std::printf("reference: %zu tets, 128x128, threads %s: %.1f ms (%.2f Mray/s)\n", mesh.tet_count(),
-                    threads ? "1" : "all", ms, 128.0 * 128.0 / ms / 1e3);
-    }
 }
 
 }  // namespace
