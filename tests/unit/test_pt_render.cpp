@@ -49,7 +49,6 @@ TEST_P(SlabTest, AlphaIsOneMinusExpTauD) {
     const CameraState& cam = out->cam;
     const std::vector<float>* img = &out->pixels;
     double worst = 0;
-    int over = 0;
     std::uint32_t wx = 0, wy = 0;
     for (std::uint32_t y = 0; y < 64; ++y)
         for (std::uint32_t x = 0; x < 64; ++x) {
@@ -57,7 +56,6 @@ TEST_P(SlabTest, AlphaIsOneMinusExpTauD) {
             const double l = d / std::abs(ray.dir.z);
             const double alpha = 1.0 - std::exp(-tau * l);
             const float* p = &(*img)[4 * (std::size_t(y) * 64 + x)];
-            over += std::abs(p[3] - alpha) > 1e-4;
             if (std::abs(p[3] - alpha) > worst) {
                 wx = x;
                 wy = y;
@@ -69,7 +67,8 @@ TEST_P(SlabTest, AlphaIsOneMinusExpTauD) {
         }
     // Orthographic meets 1e-4. Perspective views with faces seen nearly
     // edge-on (the eye is 0.05 off the x = 0 face plane) measure up to
-    // 2.4e-4: a known gap, tracked in issue 3.
+    // 2.4e-4: the float thickness of a tet whose projection is a sliver is
+    // ill-conditioned (the stress suite's sliver cases bound it).
     const double bound = GetParam().projection == Projection::Orthographic ? 1e-4 : 5e-4;
     EXPECT_LT(worst, bound) << "at pixel " << wx << ", " << wy << ": alpha " << (*img)[4 * (wy * 64 + wx) + 3];
 }
@@ -282,8 +281,9 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
 // Tets straddling the near plane (a vertex between the eye and the near
 // plane: clip w > 0 but clip z < 0, or behind the eye) go to the near-plane
 // path on the GPU and in the CPU classifier alike, and tets wholly beyond it
-// get the same class: one definition (issue 15, gap 5). Before, the CPU
-// sent a tet there only for w <= 0 and classified the rest.
+// get the same class: one definition, so that the classifier the tests
+// trust is the one the renderer runs. Before, the CPU sent a tet there only
+// for w <= 0 and classified the rest.
 TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0), depth(-0.6, 0.6), small(-0.3, 0.3);
@@ -342,8 +342,9 @@ TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
 
 // Class 3 with d off the edge ab by less than the zero-test tolerance: the
 // thick vertex's parameter on ab is where the line cd meets ab (the affine
-// dependency), on the GPU as in the CPU classifier (issue 15, gap 5). The
-// GPU used to project d perpendicularly onto ab instead, 8e-5 away here.
+// dependency), on the GPU as in the CPU classifier (class 3 of Marroquim et
+// al. 2006, Section 3.1). The GPU used to project d perpendicularly onto ab
+// instead, 8e-5 away here.
 TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
     TetMesh mesh;
     mesh.positions = {{0.0, 0.0, 0.0}, {4.0, 0.0, 1.0}, {1.0, 3.0, 0.5}, {1.5, 0.002, 2.0}};

@@ -160,8 +160,8 @@ TEST_F(VkTest, TransferFunctionChangeTurnsACulledTetVisible) {
     EXPECT_GT(alpha_sum(*img), 1.0);
 }
 
-// A grid under a TF whose low third is transparent (the issue-14 W2 TF on
-// a small mesh): most tets are culled, and the image is the same, for both
+// A grid under a TF whose low third is transparent (like the README's W2
+// workload, on a small mesh): most tets are culled, and the image is the same, for both
 // draws and both colourings.
 TEST_F(VkTest, CullingAGridChangesNoPixel) {
     GridGenerator g;
