@@ -1,4 +1,4 @@
-// Image comparison for the accuracy study (issue 4): a PT image against the
+// Image comparison for `ptvk diff` and `ptvk bench`: a PT image against the
 // exact reference (reference/ReferenceRenderer), in two spaces.
 //   linear: the premultiplied linear RGBA floats themselves, all 4 channels;
 //           this is what the optical model computes.

@@ -8,8 +8,8 @@
 // and Psi(a,b) = integral_0^1 T(t) dt is the one non-trivial quantity of the
 // emission-absorption integral over the segment (see OpticalModel.hpp for how
 // it becomes colour and alpha). Psi is NOT symmetric: Psi(a,b) > Psi(b,a)
-// when a < b, which is why the table orientation matters (PTINT uploads it
-// transposed; see notes/algorithm.md, "Flaws").
+// when a < b, which is why the table orientation matters (PTINT, the paper's
+// code, samples its [front][back] table with the axes swapped: Psi(b, a)).
 //
 // Everything here is computed in double with closed forms that stay stable
 // over the whole range 0 <= a, b < inf (no erf differences, which cancel
@@ -61,7 +61,7 @@ double psi(double a, double b);
 class PsiTable {
 public:
     // size 0 is treated as 1 (a single entry Psi(0,0) = 1). Build time is
-    // O(size^2) evaluations of psi(); 512^2 takes ~0.1 s at -O2 on one core.
+    // O(size^2) evaluations of psi(), on one thread.
     explicit PsiTable(std::uint32_t size = 512);
 
     std::uint32_t size() const { return size_; }

@@ -1,9 +1,9 @@
 // The exact reference renderer: CPU ray casting in double precision through
 // every tet a pixel's ray crosses, with the emission-absorption integral of
 // Williams & Max (1992) evaluated exactly for the piecewise-linear transfer
-// function. It shares only TetMesh, CameraState and TransferFunction (and the
-// closed-form segment integral of pt/OpticalModel) with the PT path, so the
-// PT images can be measured against it (issue 4).
+// function. It shares only TetMesh, CameraState, TransferFunction, the
+// opaque glTF surfaces (GltfScene) and the closed-form segment integral of
+// pt/OpticalModel with the PT path, so PT images can be measured against it.
 //
 // Per ray:
 //   1. TetBvh finds the candidate tets; ray_tet_interval gives each crossing
@@ -23,8 +23,8 @@
 // near plane, so a camera inside the mesh integrates from the eye itself; an
 // orthographic ray starts on the near plane (depth 0), since orthographic
 // near planes may lie behind the eye. Rays stop at the camera's far plane,
-// as PT's draw does (issue 15): the automatic far plane encloses the
-// bounds, so only a user far plane that cuts the mesh changes anything.
+// as PT's draw does: the automatic far plane encloses the bounds, so only a
+// user far plane that cuts the mesh changes anything.
 //
 // Compositing keeps the optical depth D in front of each piece and weights
 // the piece's premultiplied emission by exp(-D); the pixel's alpha is
