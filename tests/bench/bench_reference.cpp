@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     const ptvk::CameraState cam = ptvk::make_camera(scene->camera, mesh->bounds(), origin, 1.0);
 
     std::printf("%s: %zu tets, %dx%d, best of %d runs\n", scene_path.c_str(), mesh->tet_count(), size, size, repeats);
-    std::printf("%-8s %10s %10s\n", "threads", "ms", "Mray/s");
+    std::printf("%-8s %10s %12s\n", "threads", "ms", "Kray/s");
     for (const unsigned threads : {1u, std::max(1u, std::thread::hardware_concurrency())}) {
         ptvk::ReferenceOptions opt;
         opt.width = opt.height = static_cast<std::uint32_t>(size);
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
             if (!img) return fail(img.error().message);
             best = std::min(best, ms);
         }
-        std::printf("%-8u %10.1f %10.2f\n", threads, best, double(size) * size / (best * 1e3));
+        std::printf("%-8u %10.1f %12.1f\n", threads, best, double(size) * size / best);
     }
     return 0;
 }
