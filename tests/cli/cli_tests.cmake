@@ -47,25 +47,32 @@ ptvk_cli(render_rgba16f_warns ok "warning: RGBA16F accumulation will drift.*use 
          --set image.height=64 -o ${CMAKE_CURRENT_BINARY_DIR}/default_rgba16f.exr)
 ptvk_cli_data(render_spx spx/spx.inp ok "12936 tets, [0-9]+ visible" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/spx_small.json
          --data ${SHARED} -o ${CMAKE_CURRENT_BINARY_DIR}/spx_small.exr --validate)
-# A render whose report must hold the device, per-class counts and stage times.
-add_test(NAME cli_render_report COMMAND ${EXPECT} ok "bytes_per_tet.*" -- bash -c "$<TARGET_FILE:ptvk> render ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -o ${CMAKE_CURRENT_BINARY_DIR}/r.exr -q --validate && cat ${CMAKE_CURRENT_BINARY_DIR}/r.report.json")
+# The report beside a render holds what the README promises, for each of
+# two frames: the device and driver, tets per class (every one of the
+# default scene's 82,944 tets counted once), ms per stage, tets/s, device
+# bytes per purpose and per tet (tests/cli/check_render_report.py).
+add_test(NAME cli_render_report COMMAND bash -c "$<TARGET_FILE:ptvk> render ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 --frames 2 -o ${CMAKE_CURRENT_BINARY_DIR}/r.exr -q --validate && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_render_report.py ${CMAKE_CURRENT_BINARY_DIR}/r.report.json 82944 32 32 2")
 set_tests_properties(cli_render_report PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
 
 # The exact reference and image metrics. PT against the reference on the
-# default scene at 32^2 must be close (finite metrics, PSNR printed); a
-# reference of a different size is a clear error.
+# default scene at 32^2 (pre-integrated colouring, lavapipe) must reach a
+# PSNR floor in both spaces (tests/cli/check_diff.py): measured 69.2 dB
+# linear and 72.0 dB sRGB, floors 3 dB (rmse x 1.41) below. A psi table
+# uploaded transposed (PTINT's flaw) measures 63.4 and 65.8 dB; average
+# colouring 71.8 and 75.5. The false-colour image must be written. A
+# reference of a different size is refused with that message and exit 1.
 set(REF_ENV "${PTVK_TEST_ENV};PTVK_CACHE=${CMAKE_CURRENT_BINARY_DIR}/ref-cache")
-add_test(NAME cli_reference_vs_pt COMMAND ${EXPECT} ok "linear RGBA +rmse [0-9.e-]+ +psnr [0-9]+" -- bash -c
-  "$<TARGET_FILE:ptvk> reference ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -q -o ${CMAKE_CURRENT_BINARY_DIR}/ref32.exr && $<TARGET_FILE:ptvk> render ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/pt32.exr && $<TARGET_FILE:ptvk> diff ${CMAKE_CURRENT_BINARY_DIR}/pt32.exr ${CMAKE_CURRENT_BINARY_DIR}/ref32.exr --false-colour ${CMAKE_CURRENT_BINARY_DIR}/err32.png")
+add_test(NAME cli_reference_vs_pt COMMAND bash -c
+  "rm -f ${CMAKE_CURRENT_BINARY_DIR}/err32.png && $<TARGET_FILE:ptvk> reference ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -q -o ${CMAKE_CURRENT_BINARY_DIR}/ref32.exr && $<TARGET_FILE:ptvk> render ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=32 --set image.height=32 -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/pt32.exr && $<TARGET_FILE:ptvk> diff ${CMAKE_CURRENT_BINARY_DIR}/pt32.exr ${CMAKE_CURRENT_BINARY_DIR}/ref32.exr --false-colour ${CMAKE_CURRENT_BINARY_DIR}/err32.png > ${CMAKE_CURRENT_BINARY_DIR}/diff32.txt && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_diff.py ${CMAKE_CURRENT_BINARY_DIR}/diff32.txt 66 69 && test -s ${CMAKE_CURRENT_BINARY_DIR}/err32.png")
 set_tests_properties(cli_reference_vs_pt PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 300)
-add_test(NAME cli_diff_size_mismatch COMMAND ${EXPECT} fail "size" -- bash -c
+add_test(NAME cli_diff_size_mismatch COMMAND ${EXPECT} fail=1 "^ptvk diff: image sizes differ: 16x16 vs 128x128$" -- bash -c
   "$<TARGET_FILE:ptvk> reference ${CMAKE_SOURCE_DIR}/scenes/default.json --set image.width=16 --set image.height=16 -q -o ${CMAKE_CURRENT_BINARY_DIR}/ref16.exr && $<TARGET_FILE:ptvk> diff ${CMAKE_CURRENT_BINARY_DIR}/ref16.exr ${CMAKE_CURRENT_SOURCE_DIR}/golden/spx_128.exr")
 set_tests_properties(cli_diff_size_mismatch PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 300)
 ptvk_cli(diff_missing_file fail "nope.exr: cannot read EXR" diff ${CMAKE_CURRENT_BINARY_DIR}/nope.exr ${CMAKE_CURRENT_SOURCE_DIR}/golden/spx_128.exr)
 
 # Every benchmark scene runs in a short CI variant (32^2, one view, one
 # repeat); the test checks the outputs, never the timings.
-# The issue-14 workloads W1 and W2 read the PTINT grid mesh grid48.off,
+# The workloads W1 and W2 (README, against PTINT) read the PTINT grid mesh grid48.off,
 # generated (never committed) by ../shared/tools/gen_off.py into the build
 # folder by a test fixture; without the tool they are skipped.
 set(PTVK_BENCH_MESHES ${CMAKE_BINARY_DIR}/bench_meshes)
@@ -110,20 +117,25 @@ foreach(scene ${PTVK_BENCH_SCENES})
   endif()
 endforeach()
 
-# The numerical-stability suite (issue 5): every case must be finite, keep
+# The numerical-stability suite (engine/stress): every case must be finite, keep
 # alpha in [0, 1] and stay within its stated bound of the exact reference.
 add_test(NAME stress_suite COMMAND $<TARGET_FILE:ptvk> stress --validate -o ${CMAKE_CURRENT_BINARY_DIR}/stress.json)
 set_tests_properties(stress_suite PROPERTIES LABELS "stress;cli;vulkan;slow" ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
 ptvk_cli(stress_no_match fail "no stress case matches" stress --filter no-such-case)
 
-# glTF context (issue 8): an animation of 3 keyframes gives 3 frames with
+# glTF context (scene key `context`): an animation of 3 keyframes gives 3 frames with
 # the keyframe cameras, or 5 interpolated ones with --frames 5; bad files
 # and bad keys are clear errors.
 set(CTX ${CMAKE_SOURCE_DIR}/tests/data/scenes)
 add_test(NAME cli_context_animation_frames COMMAND bash -c
   "$<TARGET_FILE:ptvk> render ${CTX}/context_anim.json -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/anim.exr && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_camera_path.py ${CMAKE_CURRENT_BINARY_DIR}/anim.report.json 0,0,4 1,0.5,4 1,0.5,2.5 && $<TARGET_FILE:ptvk> render ${CTX}/context_anim.json -q --validate --frames 5 -o ${CMAKE_CURRENT_BINARY_DIR}/anim5.exr && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_camera_path.py ${CMAKE_CURRENT_BINARY_DIR}/anim5.report.json 0,0,4 0.75,0.375,4 1,0.5,3.625 1,0.5,3.0625 1,0.5,2.5")
 set_tests_properties(cli_context_animation_frames PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
-ptvk_cli(context_quad_render ok "wrote" render ${CTX}/context_quad.json --validate -o ${CMAKE_CURRENT_BINARY_DIR}/quad.png)
+# The quad behind 0.2 of the slab and the open slab show the colours the
+# scene and its glTF imply, on the sides they imply
+# (tests/cli/check_context_quad.py derives them).
+add_test(NAME cli_context_quad_render COMMAND bash -c
+  "rm -f ${CMAKE_CURRENT_BINARY_DIR}/quad.png && $<TARGET_FILE:ptvk> render ${CTX}/context_quad.json -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/quad.png && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_context_quad.py ${CMAKE_CURRENT_BINARY_DIR}/quad.png ${CTX}/context_quad.json")
+set_tests_properties(cli_context_quad_render PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
 add_test(NAME cli_context_bench COMMAND bash -c
   "$<TARGET_FILE:ptvk> bench ${CTX}/context_quad.json -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/bench_context && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bench.py ${CMAKE_CURRENT_BINARY_DIR}/bench_context")
 set_tests_properties(cli_context_bench PROPERTIES ENVIRONMENT "${REF_ENV}" TIMEOUT 300)
@@ -135,7 +147,7 @@ ptvk_cli(context_unknown_camera fail "no camera named 'Side'.*'Top'" render ${CT
 # ptvk_cli ones that open a Vulkan device (render, reference against PT,
 # bench, context renders): the sync-validation run selects `-L vulkan`.
 ptvk_label(cli cli_render_report cli_reference_vs_pt cli_diff_size_mismatch cli_context_animation_frames
-           cli_context_bench)
+           cli_context_quad_render cli_context_bench)
 ptvk_label(vulkan cli_render_exodus cli_render_bad_device cli_render_default_small cli_render_spx cli_render_report cli_reference_vs_pt
            cli_context_animation_frames cli_context_quad_render cli_context_bench cli_context_bad_gltf
            cli_context_unknown_key cli_context_unknown_camera)
