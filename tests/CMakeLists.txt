@@ -72,6 +72,17 @@ foreach(t ${PTVK_CLI_TESTS})
   include(${t})
 endforeach()
 
+# Every test carries a label by kind (the labels above): the sync-validation
+# run (-L vulkan) and any selection by kind depend on it. The discovered unit
+# tests get theirs from ptvk_unit_properties.cmake.
+get_property(ptvk_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${ptvk_all_tests})
+  get_test_property(${t} LABELS labels)
+  if(NOT labels MATCHES "(^|;)(cpu|vulkan|cli|window)(;|$)")
+    message(FATAL_ERROR "test ${t} has no label by kind (cpu, vulkan, cli or window): it has '${labels}'")
+  endif()
+endforeach()
+
 # Benchmarks print figures and are never run as tests (timings are not
 # asserted); they are built so they cannot rot.
 foreach(bench sorter reference)

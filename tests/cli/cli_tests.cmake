@@ -3,17 +3,28 @@
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
 set(SHARED ${PTVK_SHARED_DATA_DIR})
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes)
-function(ptvk_cli name kind regex)
-  add_test(NAME cli_${name} COMMAND ${EXPECT} ${kind} "${regex}" -- $<TARGET_FILE:ptvk> ${ARGN})
-  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 LABELS cli)
+# Labels: cli, and vulkan for the subcommands that open a device (the
+# sync-validation run selects -L vulkan), whether or not the run gets there.
+function(ptvk_cli_labels out command)
+  set(labels cli ${ARGN})
+  if(command MATCHES "^(render|bench|stress|explore|devices)$")
+    list(APPEND labels vulkan)
+  endif()
+  set(${out} "${labels}" PARENT_SCOPE)
+endfunction()
+function(ptvk_cli name kind regex command)
+  add_test(NAME cli_${name} COMMAND ${EXPECT} ${kind} "${regex}" -- $<TARGET_FILE:ptvk> ${command} ${ARGN})
+  ptvk_cli_labels(labels ${command})
+  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 LABELS "${labels}")
 endfunction()
 # The same for a test that needs the outside data file `data` (a path under
 # ${SHARED}): skipped, saying so, when it is missing.
-function(ptvk_cli_data name data kind regex)
+function(ptvk_cli_data name data kind regex command)
   add_test(NAME cli_${name} COMMAND ${PTVK_NEED_DATA} ${SHARED}/${data} -- ${EXPECT} ${kind} "${regex}" --
-           $<TARGET_FILE:ptvk> ${ARGN})
+           $<TARGET_FILE:ptvk> ${command} ${ARGN})
+  ptvk_cli_labels(labels ${command} shared-data)
   set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77
-                       LABELS "cli;shared-data")
+                       LABELS "${labels}")
 endfunction()
 
 ptvk_cli_data(info_spx spx/spx.inp ok "tets: +12936.*" info ${SHARED}/spx/spx.inp)
@@ -148,6 +159,5 @@ ptvk_cli(context_unknown_camera fail "no camera named 'Side'.*'Top'" render ${CT
 # bench, context renders): the sync-validation run selects `-L vulkan`.
 ptvk_label(cli cli_render_report cli_reference_vs_pt cli_diff_size_mismatch cli_context_animation_frames
            cli_context_quad_render cli_context_bench)
-ptvk_label(vulkan cli_render_exodus cli_render_bad_device cli_render_default_small cli_render_spx cli_render_report cli_reference_vs_pt
-           cli_context_animation_frames cli_context_quad_render cli_context_bench cli_context_bad_gltf
-           cli_context_unknown_key cli_context_unknown_camera)
+ptvk_label(vulkan cli_render_report cli_reference_vs_pt cli_context_animation_frames cli_context_quad_render
+           cli_context_bench)

@@ -1,6 +1,6 @@
 # (Named to sort after cli_tests.cmake, which defines ptvk_cli.)
 # Legacy VTK grids, higher-order and polyhedral cells, data that is not
-# perfectly clean (issue 16): the binary on small committed files.
+# perfectly clean: the binary on small committed files.
 set(VTKDATA ${CMAKE_CURRENT_SOURCE_DIR}/data/vtk)
 set(CELLSCENES ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes)
 ptvk_cli(info_structured_grid ok "scalars: +temperature K\\* zone" info ${VTKDATA}/structured_grid.vtk)
@@ -19,5 +19,5 @@ ptvk_cli(render_no_scalar fail "no_scalars.vtk: has no point scalar, but the tra
 ptvk_cli(render_no_scalar_constant_tf ok "wrote .*no_scalars_const.png" render ${CELLSCENES}/cells_no_scalars.json
          "--set" "transfer_function.points=[{\"s\":0,\"tau\":1},{\"s\":1,\"tau\":1}]" -o ${CMAKE_CURRENT_BINARY_DIR}/no_scalars_const.png --validate)
 add_test(NAME cli_render_reports_dropped_tets COMMAND ${EXPECT} ok "\"dropped_non_finite_tets\": 1" -- bash -c "$<TARGET_FILE:ptvk> render ${CELLSCENES}/cells_nan_drop.json -o ${CMAKE_CURRENT_BINARY_DIR}/nan_drop.exr -q --validate && cat ${CMAKE_CURRENT_BINARY_DIR}/nan_drop.report.json")
-set_tests_properties(cli_render_reports_dropped_tets PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
+set_tests_properties(cli_render_reports_dropped_tets PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 LABELS "cli;vulkan")
 ptvk_cli(render_polyhedra ok "wrote .*polyhedra.png" render ${CELLSCENES}/cells_polyhedra.json -o ${CMAKE_CURRENT_BINARY_DIR}/polyhedra.png --validate)

@@ -20,4 +20,4 @@ ptvk_cli(render_vtm ok "120 tets, [1-9][0-9]* visible" render ${VTKXML_SCENES}/v
 # image per frame, and the report says which step each frame shows.
 add_test(NAME cli_render_pvd_frames COMMAND ${EXPECT} ok "\"time_step\": 2" -- bash -c
   "rm -f ${CMAKE_CURRENT_BINARY_DIR}/pvd_*.png && $<TARGET_FILE:ptvk> render ${VTKXML_SCENES}/vtkxml_series.json --frames 3 -q --validate -o ${CMAKE_CURRENT_BINARY_DIR}/pvd.png && test -s ${CMAKE_CURRENT_BINARY_DIR}/pvd_0000.png && test -s ${CMAKE_CURRENT_BINARY_DIR}/pvd_0002.png && cat ${CMAKE_CURRENT_BINARY_DIR}/pvd.report.json")
-set_tests_properties(cli_render_pvd_frames PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300)
+set_tests_properties(cli_render_pvd_frames PROPERTIES ENVIRONMENT "${PTVK_TEST_ENV}" TIMEOUT 300 LABELS "cli;vulkan")
