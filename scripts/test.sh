@@ -14,8 +14,19 @@ JOBS=$(nproc)
 # The tree setup.sh just built (it honours PTVK_BUILD_DIR the same way).
 BUILD_DIR=${PTVK_BUILD_DIR:-build}
 
+# ctest, then every test it skipped with the reason (its summary names
+# them without one), whether or not a test failed.
+run_ctest() {
+  local junit rc=0
+  junit=$(mktemp --suffix=.xml)
+  ctest --output-on-failure -j "$JOBS" --output-junit "$junit" "$@" || rc=$?
+  /usr/bin/python3 scripts/list_skipped.py "$junit" || true
+  rm -f "$junit"
+  return $rc
+}
+
 echo "== Release tests (validation layer on)"
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+run_ctest --test-dir "$BUILD_DIR"
 
 echo "== Python module tests (pytest, validation layer on)"
 PTVK_BIN="$(realpath "$BUILD_DIR")/ptvk" PTVK_VALIDATION=1 "${PTVK_VENV:-.venv}/bin/python" -m pytest -q -p no:cacheprovider python/tests
@@ -23,7 +34,7 @@ PTVK_BIN="$(realpath "$BUILD_DIR")/ptvk" PTVK_VALIDATION=1 "${PTVK_VENV:-.venv}/
 echo "== Vulkan tests under synchronization validation"
 # Every test labelled vulkan (tests/CMakeLists.txt): the device unit tests,
 # the render, context and bench CLI tests, the stress suite and the explorer.
-PTVK_SYNC_VALIDATION=1 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -L vulkan
+PTVK_SYNC_VALIDATION=1 run_ctest --test-dir "$BUILD_DIR" -L vulkan
 
 echo "== ASan/UBSan build and tests"
 EXTRA=()
@@ -36,7 +47,7 @@ cmake --build build-asan
 # outlasts a test's 10 minutes under ASan; its runner, error model and
 # mutants get one group of cases there instead.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE stress
+  run_ctest --test-dir build-asan -LE stress
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   build-asan/ptvk stress --validate --filter sliver
 
