@@ -16,7 +16,7 @@ PACKAGES=(
   nlohmann-json3-dev libstb-dev zlib1g-dev libnetcdf-dev libgtest-dev
   xvfb xauth cmake ninja-build g++ pkg-config
   clang libclang-rt-14-dev
-  python3-matplotlib python3-numpy imagemagick
+  python3-matplotlib python3-numpy python3-pil imagemagick
   python3-venv python3-dev ccache
 )
 
