@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -56,14 +57,13 @@ TEST_P(SlabTest, AlphaIsOneMinusExpTauD) {
             const double l = d / std::abs(ray.dir.z);
             const double alpha = 1.0 - std::exp(-tau * l);
             const float* p = &(*img)[4 * (std::size_t(y) * 64 + x)];
-            if (std::abs(p[3] - alpha) > worst) {
+            const double e = std::max({std::abs(p[3] - alpha), std::abs(p[0] - 1.0 * alpha),
+                                       std::abs(p[1] - 0.5 * alpha), std::abs(p[2] - 0.25 * alpha)});
+            if (e > worst) {
+                worst = e;
                 wx = x;
                 wy = y;
             }
-            worst = std::max(worst, std::abs(p[3] - alpha));
-            worst = std::max(worst, std::abs(p[0] - 1.0 * alpha));
-            worst = std::max(worst, std::abs(p[1] - 0.5 * alpha));
-            worst = std::max(worst, std::abs(p[2] - 0.25 * alpha));
         }
     // Orthographic meets 1e-4. Perspective views with faces seen nearly
     // edge-on (the eye is 0.05 off the x = 0 face plane) measure up to
