@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Prints the issue-3 benchmark figures for a scene (default: the 48^3 grid
+# Prints the fan-draw benchmark figures for a scene (default: the 48^3 grid
 # at 512^2, rotating, bucket sort, average colouring): mean ms per frame and
 # per stage, M tets/s end to end, the raster-only baseline ratio and device
 # bytes per tet. Figures are printed, never asserted.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The issue-14 workloads, on PTINT's terms (the paper's own program, same
+# The PTINT comparison workloads (README, "Against the paper's own program"), on PTINT's terms (the paper's own program, same
 # mesh, camera and method): W1 every tet visible (constant TF, partial
 # pre-integration, exact centroid order), W2 a realistic TF whose low run is
 # transparent, W3 the paper's Spx. Prints, per workload: mean ms per stage

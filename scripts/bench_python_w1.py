@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The module's speed against the CLI's on one workload (issue 17: within 5%
-of `ptvk bench` on W1, issue 14).
+"""The module's speed against the CLI's on one workload (the module should stay
+within 5% of `ptvk bench`, e.g. on the README's W1 workload).
 
     .venv/bin/python scripts/bench_python_w1.py scenes/bench/w1.json [--views 4] [--repeats 5]
 

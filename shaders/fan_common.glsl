@@ -217,7 +217,8 @@ void main() {
     }
 #if PT_CONTEXT_DEPTH
     // An opaque surface on this pixel's ray cuts the segment where it lies
-    // (issue 8: per fragment, never whole tets): nothing behind it counts.
+    // (per fragment, never whole tets, so a surface through a tet cuts it
+    // there): nothing behind it counts.
     // Front, back and the surface are on one ray, so their view depths
     // order them and the length and scalar are linear in view depth.
     const float z = texelFetch(opaque_depth, ivec2(gl_FragCoord.xy), 0).r;

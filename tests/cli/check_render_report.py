@@ -26,6 +26,10 @@ def check_frame(f, where):
     drawn = sum(c[k] for k in ("class1", "class2", "class3", "class4", "near_plane"))
     assert f["visible"] == drawn, f"{where}: visible {f['visible']}, classes 1-4 and near plane {drawn}"
     assert f["tets"] == tets, f"{where}: tets {f['tets']}"
+    # The classification covers every tet but those the TF's partition left
+    # out, which are counted as transparent.
+    assert drawn <= f["classified"] <= tets and f["classified"] >= tets - c["transparent"], \
+        f"{where}: classified {f['classified']} of {tets} ({c['transparent']} transparent, {drawn} drawn)"
     assert f["sorter"] and f["draw_path"] in ("indexed", "pull"), f"{where}: sorter {f['sorter']!r}, draw {f['draw_path']!r}"
     ms = f["ms"]
     assert set(STAGES) <= set(ms), f"{where}: stages {sorted(ms)} lack {sorted(set(STAGES) - set(ms))}"
