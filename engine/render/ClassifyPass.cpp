@@ -13,9 +13,12 @@ namespace sh = shared;
 using R = RenderResource;
 
 PassDecl ClassifyPass::declare(bool indexed) {
-    PassDecl p{"classify", {R::Mesh, R::Cases, R::Frame, R::TfOpaque}, {R::Geom, R::Key, R::Counters}};
-    if (indexed) p.writes.insert(p.writes.end(), {R::Thick, R::CaseWords});
-    return p;
+    std::vector<R> writes{R::Geom, R::Key, R::Counters};
+    if (indexed) {
+        writes.push_back(R::Thick);
+        writes.push_back(R::CaseWords);
+    }
+    return {"classify", {R::Mesh, R::Cases, R::Frame, R::TfOpaque}, std::move(writes)};
 }
 
 Result<ClassifyPass> ClassifyPass::create(const PassContext& ctx) {

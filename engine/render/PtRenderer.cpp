@@ -1,5 +1,6 @@
 #include "render/PtRenderer.hpp"
 
+#include "core/Timing.hpp"
 #include "pt/SharedLayout.hpp"
 #include "pt/Sorter.hpp"
 #include "render/ClassifyPass.hpp"
@@ -18,7 +19,6 @@
 #include "vk/Sync.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -27,11 +27,6 @@ namespace ptvk {
 
 namespace sh = shared;
 using R = RenderResource;
-using Clock = std::chrono::steady_clock;
-
-static double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // The renderer wires the passes of one scene: it declares the pass graph,
 // creates each pass (which creates only the resources the graph uses),

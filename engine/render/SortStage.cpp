@@ -1,5 +1,6 @@
 #include "render/SortStage.hpp"
 
+#include "core/Timing.hpp"
 #include "pt/FanIndexStream.hpp"
 #include "pt/Sorter.hpp"
 #include "render/ClassifyPass.hpp"
@@ -8,17 +9,11 @@
 #include "vk/Commands.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 namespace ptvk {
 
 namespace sh = shared;
 using R = RenderResource;
-using Clock = std::chrono::steady_clock;
-
-static double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 void SortStage::declare(PassGraph& graph, bool gpu_sort, bool indexed) {
     // With the device sort the keys never leave the device: no readback,

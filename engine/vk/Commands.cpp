@@ -1,8 +1,7 @@
 #include "vk/Commands.hpp"
 
+#include "core/Timing.hpp"
 #include "vk/Check.hpp"
-
-#include <chrono>
 
 namespace ptvk::vk {
 
@@ -48,7 +47,7 @@ void begin_commands(VkCommandBuffer cmd) {
 void end_commands(VkCommandBuffer cmd) { PTVK_VK_CHECK(vkEndCommandBuffer(cmd)); }
 
 double submit_and_wait(Device& device, VkCommandBuffer cmd, VkFence fence) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     VkCommandBufferSubmitInfo ci{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     ci.commandBuffer = cmd;
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
@@ -56,7 +55,7 @@ double submit_and_wait(Device& device, VkCommandBuffer cmd, VkFence fence) {
     si.pCommandBufferInfos = &ci;
     PTVK_VK_CHECK(vkQueueSubmit2(device.queue(), 1, &si, fence));
     wait_fence(device, fence);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return ms_since(t0);
 }
 
 }  // namespace ptvk::vk
