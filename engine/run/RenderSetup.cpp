@@ -18,6 +18,13 @@ Result<std::unique_ptr<RenderSetup>> RenderSetup::create(Scene scene, std::optio
     return s;
 }
 
+Result<std::unique_ptr<RenderSetup>> RenderSetup::create_on(vk::Device& device, Scene scene,
+                                                            std::optional<TetMesh> mesh, const PtMutant& mutant) {
+    PTVK_TRY(std::unique_ptr<RenderSetup> s, prepare(std::move(scene), std::move(mesh)));
+    PTVK_CHECK_OK(s->start_on(device, mutant));
+    return s;
+}
+
 Result<std::unique_ptr<RenderSetup>> RenderSetup::prepare(Scene scene, std::optional<TetMesh> mesh) {
     std::unique_ptr<RenderSetup> s(new RenderSetup());
     s->scene_ = std::move(scene);
@@ -38,8 +45,19 @@ Result<std::unique_ptr<RenderSetup>> RenderSetup::prepare(Scene scene, std::opti
 }
 
 Result<void> RenderSetup::start(const vk::DeviceOptions& device_opts) {
-    PTVK_TRY(device_, vk::Device::create(device_opts));
-    PTVK_TRY(renderer_, PtRenderer::create(*device_, mesh_, scene_, context_.opaque()));
+    PTVK_TRY(owned_device_, vk::Device::create(device_opts));
+    return start_on(*owned_device_, PtMutant{});
+}
+
+Result<void> RenderSetup::start_on(vk::Device& device, const PtMutant& mutant) {
+    device_ = &device;
+    mutant_ = mutant;
+    return make_renderer();
+}
+
+Result<void> RenderSetup::make_renderer() {
+    renderer_.reset();
+    PTVK_TRY(renderer_, PtRenderer::create(*device_, mesh_, scene_, context_.opaque(), mutant_));
     return success();
 }
 
@@ -55,17 +73,26 @@ Result<void> RenderSetup::load_time_step(std::size_t step) {
     renderer_.reset();
     mesh_ = std::move(mesh);
     source_info_.time_index = step;
-    PTVK_TRY(renderer_, PtRenderer::create(*device_, mesh_, scene_, context_.opaque()));
-    return success();
+    return make_renderer();
+}
+
+Result<void> RenderSetup::reconfigure(const RenderOptions& render, std::uint32_t width, std::uint32_t height) {
+    scene_.render = render;
+    scene_.image.width = width;
+    scene_.image.height = height;
+    return make_renderer();
 }
 
 CameraState RenderSetup::frame_camera(std::uint32_t f, std::uint32_t n) const {
-    return make_camera(context_.camera_for_frame(scene_.camera, f, n), view_bounds_,
-                       context_.depth_bounds(view_bounds_), origin(), aspect(), f);
+    return camera(context_.camera_for_frame(scene_.camera, f, n), f);
 }
 
 CameraState RenderSetup::camera(const CameraDesc& desc, std::uint32_t frame) const {
-    return make_camera(desc, view_bounds_, context_.depth_bounds(view_bounds_), origin(), aspect(), frame);
+    return camera(desc, frame, aspect());
+}
+
+CameraState RenderSetup::camera(const CameraDesc& desc, std::uint32_t frame, double aspect) const {
+    return make_camera(desc, view_bounds_, context_.depth_bounds(view_bounds_), origin(), aspect, frame);
 }
 
 CameraState RenderSetup::orbit_camera(double degrees) const {
@@ -88,6 +115,12 @@ Result<RgbaImage> RenderSetup::reference(const CameraState& camera, ReferenceOpt
     opt.height = scene_.image.height;
     opt.opaque = context_.opaque();
     return render_reference(mesh_, scene_.tf.resolved_for(mesh_.scalar_range()), camera, origin(), opt);
+}
+
+Result<void> RenderSetup::check_validation() const {
+    if (device_->validation_enabled() && device_->message_count() > 0)
+        return Error{std::to_string(device_->message_count()) + " Vulkan validation message(s); failing the run"};
+    return success();
 }
 
 }  // namespace ptvk

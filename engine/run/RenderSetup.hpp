@@ -5,8 +5,10 @@
 // recentring origin has one source, the renderer (PtRenderer::origin), so
 // cameras, the reference and read-backs agree on it.
 //
-// `ptvk render` and the Python module (python/) both render through this,
-// which is what makes a render from Python equal `ptvk render` bit for bit.
+// `ptvk render`, `bench`, `reference`, `stress`, the Python module
+// (python/) and the unit tests' render helpers all assemble their runs
+// through this, which is what makes a render from Python equal `ptvk
+// render` bit for bit and keeps every reference on the renderer's origin.
 #pragma once
 
 #include "core/Result.hpp"
@@ -37,6 +39,12 @@ public:
     // scene's mesh source (a mesh built in memory); it is validated first.
     static Result<std::unique_ptr<RenderSetup>> create(Scene scene, std::optional<TetMesh> mesh,
                                                        const vk::DeviceOptions& device_opts);
+    // As create(), on a device the caller owns and keeps alive longer than
+    // the setup: many setups on one device (ptvk stress, the unit tests).
+    // `mutant` is the deliberately broken renderer of a stress case
+    // (engine/stress only; PtRenderer.hpp).
+    static Result<std::unique_ptr<RenderSetup>> create_on(vk::Device& device, Scene scene, std::optional<TetMesh> mesh,
+                                                          const PtMutant& mutant = {});
     // The two halves of create(), for callers that report the halves'
     // errors differently (the Python module: bad input vs the device):
     // prepare() reads the scene's mesh and glTF context and makes no device;
@@ -57,8 +65,13 @@ public:
     // Replaces the mesh by time step `step` of the series (a new renderer on
     // the same device); cameras keep framing the first step loaded.
     Result<void> load_time_step(std::size_t step);
+    // A new renderer for other render options and image size, on the same
+    // device, mesh and origin: one configuration of ptvk bench's sweep. The
+    // old renderer is released first, so the device bytes counted are the
+    // new one's alone.
+    Result<void> reconfigure(const RenderOptions& render, std::uint32_t width, std::uint32_t height);
     const SceneContext& context() const { return context_; }
-    vk::Device& device() { return *device_; }
+    vk::Device& device() { return *device_; }  // after start()
     const vk::Device& device() const { return *device_; }
     PtRenderer& renderer() { return *renderer_; }  // after start()
     // The recentring origin every camera of this run is built around.
@@ -75,6 +88,9 @@ public:
     // A camera description of the user's (same framing rules and clip
     // planes as the scene camera), at view `frame` of its orbit.
     CameraState camera(const CameraDesc& desc, std::uint32_t frame = 0) const;
+    // The same at another aspect ratio (width / height): ptvk bench's
+    // references at each image size of its sweep.
+    CameraState camera(const CameraDesc& desc, std::uint32_t frame, double aspect) const;
     // The scene camera turned `degrees` about its orbit axis (the scene's
     // orbit axis, default +y).
     CameraState orbit_camera(double degrees) const;
@@ -88,11 +104,20 @@ public:
     // supersampling and threads; size and opaque geometry are filled in).
     Result<RgbaImage> reference(const CameraState& camera, ReferenceOptions opt) const;
 
+    // The validation policy of a run: with the validation layer on, any
+    // message it reported fails the run (this error; success otherwise).
+    Result<void> check_validation() const;
+
 private:
     RenderSetup() = default;
+    // The renderer on device_ (released first) for mesh_, scene_ and mutant_.
+    Result<void> start_on(vk::Device& device, const PtMutant& mutant);
+    Result<void> make_renderer();
     // Declaration order is destruction order in reverse: the renderer goes
     // before the context it may draw and the device it lives on.
-    std::unique_ptr<vk::Device> device_;
+    std::unique_ptr<vk::Device> owned_device_;  // null on a device the caller owns
+    vk::Device* device_ = nullptr;
+    PtMutant mutant_;
     Scene scene_;
     TetMesh mesh_;
     MeshSourceInfo source_info_;
