@@ -68,14 +68,14 @@ vk::DeviceOptions device_options(const CommonArgs& a) {
 }
 
 int run_subcommand(const char* name, int argc, char** argv, const std::vector<std::string>& value_flags,
-                   const std::vector<std::string>& bool_flags, bool one_positional, const char* usage,
+                   const std::vector<std::string>& bool_flags, int positionals, const char* usage,
                    Result<int> (*run)(const CommonArgs&)) {
     auto args = parse_args(argc, argv, 2, value_flags, bool_flags);
     if (!args) {
         std::fprintf(stderr, "ptvk %s: %s\n%s", name, args.error().message.c_str(), usage);
         return 2;
     }
-    if (one_positional && args->positional.size() != 1) {
+    if (positionals >= 0 && args->positional.size() != static_cast<std::size_t>(positionals)) {
         std::fputs(usage, stderr);
         return 2;
     }

@@ -28,11 +28,12 @@ std::string extra_value(const CommonArgs& a, const std::string& key, const std::
 bool extra_flag(const CommonArgs& a, const std::string& key);
 
 // The subcommand boundary: parses argv (after the command name), prints
-// `usage` and returns 2 when the arguments are wrong (or there is not
-// exactly one positional argument, if `one_positional`), runs `run`, and
-// turns its Error into "ptvk NAME: message" and exit code 1.
+// `usage` and returns 2 when the arguments are wrong (or the positional
+// arguments are not `positionals` many; a negative count takes any
+// number), runs `run`, and turns its Error into "ptvk NAME: message" and
+// exit code 1.
 int run_subcommand(const char* name, int argc, char** argv, const std::vector<std::string>& value_flags,
-                   const std::vector<std::string>& bool_flags, bool one_positional, const char* usage,
+                   const std::vector<std::string>& bool_flags, int positionals, const char* usage,
                    Result<int> (*run)(const CommonArgs&));
 
 SceneLoadOptions scene_options(const CommonArgs& a);

@@ -35,26 +35,11 @@ void print_source_info(const MeshSourceInfo& info) {
     if (!info.times.empty())
         std::printf("time step:   %zu of %zu (time %g)\n", info.time_index, info.times.size(), info.times[info.time_index]);
 }
-}  // namespace
 
-int cmd_info(int argc, char** argv) {
-    auto args = parse_args(argc, argv, 2, {"--scalar", "--q", "--q-variable", "--split", "--higher-order"}, {});
-    if (!args) {
-        std::fprintf(stderr, "ptvk info: %s\n", args.error().message.c_str());
-        return 2;
-    }
-    if (args->positional.size() != 1) {
-        std::fprintf(stderr, "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split five|six] [--higher-order corners|subdivide]\n");
-        return 2;
-    }
+Result<int> run_info(const CommonArgs& a) {
     std::string label;
     MeshSourceInfo info;
-    auto mesh = load_for_info(*args, label, info);
-    if (!mesh) {
-        std::fprintf(stderr, "ptvk info: %s\n", mesh.error().message.c_str());
-        return 1;
-    }
-    const TetMesh& m = *mesh;
+    PTVK_TRY(const TetMesh m, load_for_info(a, label, info));
     const Bounds b = m.bounds();
     const auto range = m.scalar_range();
     const DegeneracyReport d = find_degenerate_tets(m);
@@ -83,6 +68,15 @@ int cmd_info(int argc, char** argv) {
     std::printf("device mesh bytes: %llu (%.1f B/tet)\n", static_cast<unsigned long long>(bytes),
                 double(bytes) / double(m.tet_count()));
     return 0;
+}
+
+}  // namespace
+
+int cmd_info(int argc, char** argv) {
+    return run_subcommand("info", argc, argv, {"--scalar", "--q", "--q-variable", "--split", "--higher-order"}, {}, 1,
+                          "usage: ptvk info FILE|SCENE.json [--scalar NAME] [--q QFILE] [--q-variable V] [--split "
+                          "five|six] [--higher-order corners|subdivide]\n",
+                          run_info);
 }
 
 }  // namespace ptvk::app

@@ -101,7 +101,7 @@ Result<int> run_stress(const CommonArgs& a) {
 }  // namespace
 
 int cmd_stress(int argc, char** argv) {
-    return run_subcommand("stress", argc, argv, {"--filter"}, {}, false,
+    return run_subcommand("stress", argc, argv, {"--filter"}, {}, 0,
                           "usage: ptvk stress [--filter TEXT] [-o results.json] [--validate]\n", run_stress);
 }
 
