@@ -4,6 +4,7 @@
 #include "pt/CpuClassifier.hpp"
 #include "reference/ReferenceRenderer.hpp"
 #include "render/HalfFloatDrift.hpp"
+#include "run/RenderSetup.hpp"
 #include "scene/Camera.hpp"
 
 #include <algorithm>
@@ -28,17 +29,17 @@ struct Render {
     HalfFloatDrift drift;
 };
 
-Result<Render> render_pt(vk::Device& device, const TetMesh& mesh, const Scene& s, const PtMutant& mutant,
-                         bool blind_drift, CameraState& cam_out, glm::dvec3& origin_out) {
-    PTVK_TRY(auto renderer, PtRenderer::create(device, mesh, s, nullptr, mutant));
-    cam_out = make_camera(s.camera, mesh.bounds(), renderer->origin(), double(s.image.width) / s.image.height);
-    origin_out = renderer->origin();
+// One PT render of `setup`'s scene camera, with the RGBA16F drift predicted
+// (or, for the blind-predictor mutant, predicted as if N were 1).
+Result<Render> render_pt(RenderSetup& setup, const CameraState& cam, bool blind_drift) {
+    const Scene& s = setup.scene();
+    const TetMesh& mesh = setup.mesh();
     Render r;
-    PTVK_TRY(r.stats, renderer->render(cam_out));
-    PTVK_TRY(r.pixels, renderer->read_image());
+    PTVK_TRY(r.stats, setup.renderer().render(cam));
+    PTVK_TRY(r.pixels, setup.renderer().read_image());
     if (s.render.framebuffer == FramebufferFormat::Rgba16f) {
-        PTVK_TRY(auto cls, renderer->read_classification());
-        r.drift = predict_half_float_drift(mesh, s.tf.resolved_for(mesh.scalar_range()), cam_out, origin_out,
+        PTVK_TRY(auto cls, setup.renderer().read_classification());
+        r.drift = predict_half_float_drift(mesh, s.tf.resolved_for(mesh.scalar_range()), cam, setup.origin(),
                                            s.image.width, s.image.height, cls, r.pixels);
         if (blind_drift) {
             r.drift.depth_complexity = 1.0;
@@ -174,14 +175,30 @@ struct Variant {
     std::string mutant_tag;  // file name suffix for PTVK_STRESS_DUMP
 };
 
-// One render of a case (or its mutant) at one mesh, judged.
+// PTVK_STRESS_DUMP=DIR: the PT and reference images of every render, for
+// looking at where a case's error is (debugging only).
+Result<void> dump_images(const StressCase& c, const Variant& v, const Render& r, const RgbaImage& ref) {
+    const char* dir = std::getenv("PTVK_STRESS_DUMP");
+    if (!dir) return success();
+    std::string base = std::string(dir) + "/" + c.name;
+    std::replace_if(base.begin() + std::ptrdiff_t(std::strlen(dir)) + 1, base.end(),
+                    [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+    base += v.mutant_tag;
+    PTVK_CHECK_OK(write_exr(base + "_pt.exr", RgbaImage{ref.width, ref.height, r.pixels}));
+    PTVK_CHECK_OK(write_exr(base + "_ref.exr", ref));
+    return success();
+}
+
+// One render of a case (or its mutant) at one mesh, judged. The renderer
+// and the reference share the setup's origin (the renderer's: 0 for the
+// unrecentred mutant) and camera.
 Result<StressOutcome> run_once(vk::Device& device, const StressCase& c, const TetMesh& mesh, const Variant& v,
                                double* pt_ms, double* reference_ms) {
-    CameraState cam;
-    glm::dvec3 origin;
     const std::uint64_t messages_before = device.message_count();
     auto t0 = Clock::now();
-    PTVK_TRY(Render r, render_pt(device, mesh, *v.scene, v.mutant, v.blind_drift, cam, origin));
+    PTVK_TRY(auto setup, RenderSetup::create_on(device, *v.scene, mesh, v.mutant));
+    const CameraState cam = setup->frame_camera(0, 1);
+    PTVK_TRY(Render r, render_pt(*setup, cam, v.blind_drift));
     if (pt_ms) *pt_ms += ms_since(t0);
     t0 = Clock::now();
     // The reference of the case's own scene: mutants change the renderer or
@@ -191,22 +208,14 @@ Result<StressOutcome> run_once(vk::Device& device, const StressCase& c, const Te
     opt.height = c.scene.image.height;
     opt.progress = false;
     opt.start_at_near_plane = c.reference_from_near_plane;
-    PTVK_TRY(RgbaImage ref, render_reference(mesh, c.scene.tf.resolved_for(mesh.scalar_range()), cam, origin, opt));
+    PTVK_TRY(RgbaImage ref,
+             render_reference(mesh, c.scene.tf.resolved_for(mesh.scalar_range()), cam, setup->origin(), opt));
     if (reference_ms) *reference_ms += ms_since(t0);
-    // PTVK_STRESS_DUMP=DIR: the PT and reference images of every render,
-    // for looking at where a case's error is (debugging only).
-    if (const char* dir = std::getenv("PTVK_STRESS_DUMP")) {
-        std::string base = std::string(dir) + "/" + c.name;
-        std::replace_if(base.begin() + std::ptrdiff_t(std::strlen(dir)) + 1, base.end(),
-                        [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
-        base += v.mutant_tag;
-        PTVK_CHECK_OK(write_exr(base + "_pt.exr", RgbaImage{ref.width, ref.height, r.pixels}));
-        PTVK_CHECK_OK(write_exr(base + "_ref.exr", ref));
-    }
+    PTVK_CHECK_OK(dump_images(c, v, r, ref));
     const std::vector<bool> skip = c.skip_silhouettes ? silhouette_mask(ref) : std::vector<bool>{};
     std::array<std::uint32_t, 8> counts{};
     if (c.class_counts_from_exact_classifier)
-        counts = exact_class_counts(mesh, cam, origin, c.scene.render.zero_tolerance);
+        counts = exact_class_counts(mesh, cam, setup->origin(), c.scene.render.zero_tolerance);
     return judge(c, r, ref, skip, c.class_counts_from_exact_classifier ? &counts : nullptr,
                  device.message_count() - messages_before);
 }
