@@ -120,7 +120,7 @@ void add_camera_cases(std::vector<StressCase>& out) {
         out.push_back(std::move(k));
     }
     {
-        // Issue 15 gap 8: a user far plane that cuts the mesh; PT cuts each
+        // A user far plane that cuts the mesh; PT cuts each
         // segment there and the reference stops its rays there.
         StressCase k;
         k.group = "camera";
@@ -141,7 +141,7 @@ void add_camera_cases(std::vector<StressCase>& out) {
         k.mutant = far_cut_off();
         out.push_back(std::move(k));
     }
-    // Issue 15 gap 9: a close wide-angle camera (fov 90) on one large tet
+    // A close wide-angle camera (fov 90) on one large tet
     // and on a slab, away from silhouettes, bound 1e-3.
     {
         StressCase k;

@@ -86,9 +86,9 @@ void add_psi_regimes(std::vector<StressCase>& out) {
     }
 }
 
-// Gap 2 of issue 15: one layer, tau 0 -> 1e4 over l = 0.5, with a colour
-// ramp: b = 5000 >> 511, where the table used to clamp (colour weight off
-// by ~0.04 |C_b - C_f|).
+// One layer, tau 0 -> 1e4 over l = 0.5, with a colour ramp: b = 5000 >>
+// 511, past the psi table's last entry, where a table without its rescaled
+// tail clamps (colour weight off by ~0.04 |C_b - C_f|).
 void add_psi_tail(std::vector<StressCase>& out) {
     StressCase k;
     k.group = "extinction";

@@ -112,7 +112,7 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         out.push_back(std::move(k));
     }
     {
-        // Issue 15 gap 1: s in [1e6, 1e6 + 1]; as raw floats the TF
+        // s in [1e6, 1e6 + 1]; as raw floats the TF
         // coordinate moves in steps of 1/16.
         StressCase k;
         k.group = "scalar/TF";
@@ -131,7 +131,7 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         out.push_back(std::move(k));
     }
     {
-        // Issue 15 gap 7: control points between texels (256 texels at
+        // Control points between texels (256 texels at
         // u = i/255: 0.25, 0.5 and 0.75 fall between), each on a layer
         // boundary of the 4-layer ramp slab, so no kink lies inside a tet
         // and PT's linear-in-a-tet model is exact: what is left is the TF
@@ -181,7 +181,7 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         // 4, thickness = a vertical edge), so the thin layers of 192 add no
         // sliver rounding (tilted, a linear TF on the same mesh already
         // shows 2e-3 at 24 and 7e-3 at 192 layers: the thick vertex's
-        // thickness in float, issue 15 gap 4) and what is measured is the
+        // thickness in float) and what is measured is the
         // method error alone.
         down_z(k.scene);
         k.scene.camera.direction = glm::dvec3(0.0, 0.0, 1.0);

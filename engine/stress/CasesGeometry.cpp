@@ -29,7 +29,7 @@ void add_slivers(std::vector<StressCase>& out) {
         // points each rounded to eps E, so dl <= 2 eps E and rho = 2 eps E /
         // h; at x = tau l <= 0.7 the alpha error is rho x e^-x (saturation),
         // plus 3 eps of the signal (exp, blend). (Forming it from vertex
-        // differences, issue 15 gap 4, would tighten h = 1e-6 further.)
+        // differences would tighten h = 1e-6 further.)
         const double rho = 2.0 * kFloatEps / h;
         k.rel = 3 * kFloatEps;
         k.abs = thickness_alpha_error(rho, 0.7);
@@ -44,7 +44,7 @@ void add_slivers(std::vector<StressCase>& out) {
         // projection a quad whose diagonals cross off their midpoints.
         // The thick segment formed from vertex differences carries
         // eps * E; taken as the difference of its two end points it would
-        // carry eps * 1000 (issue 15 gap 4), 6% of h.
+        // carry eps * 1000, 6% of h.
         StressCase k;
         k.group = "thickness";
         k.name = "sliver h=2^-10, 1e3 from the origin";
@@ -143,7 +143,7 @@ void add_edge_on(std::vector<StressCase>& out) {
         out.push_back(std::move(k));
     }
     {
-        // Issue 15 gap 6: an axis-aligned grid seen exactly along its cells'
+        // An axis-aligned grid seen exactly along its cells'
         // main diagonal (1, 1, 1), which every tet of the six-tet split
         // shares: each projects with two coincident vertices (class 4, an
         // exact degeneracy), but the projection's 1/sqrt 3 terms round, so

@@ -16,7 +16,7 @@ StressMutant far_cut_off();      // segments not cut at the far plane
 StressMutant one_bucket_sort();  // no visibility order
 StressMutant reversed_sort();    // composited front to back
 StressMutant no_zero_tolerance_rounding();  // the zero test's S^2 term alone
-StressMutant thickness_from_positions();    // the thick segment from absolute end points (issue 15 gap 4)
+StressMutant thickness_from_positions();    // the thick segment from absolute end points
 // The mesh moved by `offset` and drawn without recentring in double: the
 // float positions then carry eps * offset, which the case's bound excludes.
 StressMutant unrecentred_offset(double offset);
