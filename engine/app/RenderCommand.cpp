@@ -32,100 +32,100 @@ std::filesystem::path series_frame_path(const std::filesystem::path& out, std::u
     return p;
 }
 
-Result<int> run_render(const CommonArgs& a) {
-    SceneLoadOptions scene_opts = scene_options(a);
-    if (extra_flag(a, "--baseline")) scene_opts.overrides.push_back("render.raster_baseline=true");
-    // Scene, mesh, glTF context, device and renderer: the same setup the
-    // Python module uses (engine/run/RenderSetup.hpp).
-    PTVK_TRY(auto setup, RenderSetup::load(a.positional[0], scene_opts, device_options(a)));
-    const Scene& scene = setup->scene();
-    vk::Device* device = &setup->device();
-    std::filesystem::path out = !a.output.empty() ? std::filesystem::path(a.output)
-                                : !scene.output.image.empty() ? scene.output.image
-                                                              : std::filesystem::path("ptvk_render.exr");
-    std::filesystem::path report = scene.output.report.empty() || !a.output.empty()
-                                       ? std::filesystem::path(out).replace_extension(".report.json")
-                                       : scene.output.report;
-    // A .pvd time series with no orbit and no animation: the frames step
-    // through the time steps (one per step unless --frames says otherwise);
-    // the camera frames the first step loaded, so it stays still while the
-    // data moves.
-    const bool time_series = setup->steps_through_time();
-    const std::size_t steps = setup->source_info().times.size();
-    // An animation gives one frame per keyframe unless --frames says otherwise.
-    const std::string default_frames = time_series ? std::to_string(steps) : std::to_string(setup->default_frames());
+// Where the image and its report go: -o, else the scene's output, else
+// ptvk_render.exr; the report beside the image unless the scene names one
+// (and -o does not override the image).
+struct OutputPaths {
+    std::filesystem::path image, report;
+};
+OutputPaths output_paths(const CommonArgs& a, const Scene& scene) {
+    OutputPaths p;
+    p.image = !a.output.empty() ? std::filesystem::path(a.output)
+              : !scene.output.image.empty() ? scene.output.image
+                                            : std::filesystem::path("ptvk_render.exr");
+    p.report = scene.output.report.empty() || !a.output.empty()
+                   ? std::filesystem::path(p.image).replace_extension(".report.json")
+                   : scene.output.report;
+    return p;
+}
+
+// --frames, defaulting to one frame per time step of a series, else per
+// keyframe of an animation, else 1.
+Result<std::uint32_t> frame_count(const CommonArgs& a, const RenderSetup& setup) {
+    const std::string default_frames = setup.steps_through_time() ? std::to_string(setup.source_info().times.size())
+                                                                  : std::to_string(setup.default_frames());
     const auto frames_arg = parse_int(extra_value(a, "--frames", default_frames));
     if (!frames_arg || *frames_arg < 1 || *frames_arg > 100000)
         return Error{"--frames needs an integer from 1 to 100000, got '" + extra_value(a, "--frames") + "'"};
-    const auto frames = static_cast<std::uint32_t>(*frames_arg);
-    nlohmann::json frames_json = nlohmann::json::array();
-    std::vector<float> series_pixels;
+    return static_cast<std::uint32_t>(*frames_arg);
+}
+
+// What the frames leave for the image and the report.
+struct Frames {
+    std::uint32_t count = 1;
+    nlohmann::json json = nlohmann::json::array();
+    std::vector<float> series_pixels;  // a series' last frame (read_image consumes it)
     FrameStats last;
     CameraState last_cam;
     double baseline_sum = 0, draw_sum = 0;
-    for (std::uint32_t f = 0; f < frames; ++f) {
-        if (time_series && frames > 1) {
-            const std::size_t step = time_series_step(f, frames, steps);
-            if (step != setup->source_info().time_index) PTVK_CHECK_OK(setup->load_time_step(step));
-        }
-        PtRenderer* renderer = &setup->renderer();
-        const TetMesh& mesh = setup->mesh();
-        const CameraState cam = setup->frame_camera(f, frames);
-        // Every step of a series is a picture of its own: no moving-camera shortcuts.
-        renderer->set_moving(!time_series && frames > 1 && f + 1 < frames);
-        last_cam = cam;
-        PTVK_TRY(last, renderer->render(cam));
-        auto fj = frame_json(last, mesh.tet_count());
-        if (time_series) {
-            fj["time_step"] = setup->source_info().time_index;
-            fj["time"] = setup->source_info().times[setup->source_info().time_index];
-        }
-        const glm::dvec3 eye = cam.eye + renderer->origin(), at = cam.target + renderer->origin();
-        fj["camera"] = {{"eye", {eye.x, eye.y, eye.z}}, {"target", {at.x, at.y, at.z}}};
-        if (scene.render.raster_baseline) {
-            // The same triangles with trivial shaders, then the frame again so
-            // the image written is the PT one.
-            PTVK_TRY(double base_ms, renderer->render_raster_baseline());
-            fj["ms"]["raster_baseline_draw_submit"] = base_ms;
-            if (f > 0 || frames == 1) {
-                baseline_sum += base_ms;
-                draw_sum += last.draw_submit_ms;
-            }
-            PTVK_TRY(last, renderer->render(cam));
-        }
-        if (time_series && frames > 1) {
-            // One image per frame beside `out`: out_0000.png, out_0001.png, ...
-            const std::filesystem::path frame_out = series_frame_path(out, f);
-            PTVK_TRY(series_pixels, renderer->read_image());
-            PTVK_CHECK_OK(write_image(frame_out, RgbaImage{scene.image.width, scene.image.height, series_pixels},
-                                      scene.image.background));
-            fj["image"] = frame_out.string();
-        }
-        frames_json.push_back(fj);
-    }
-    // read_image consumes the frame, so a series keeps its last one.
-    PtRenderer* renderer = &setup->renderer();
-    const TetMesh& mesh = setup->mesh();
-    std::vector<float> pixels = std::move(series_pixels);
-    if (pixels.empty()) {
-        PTVK_TRY(pixels, renderer->read_image());
-    }
-    // RGBA16F is never silently wrong: predict its drift from this frame's
-    // depth complexity and per-layer alpha (render/HalfFloatDrift.hpp).
-    std::optional<HalfFloatDrift> drift;
-    if (scene.render.framebuffer == FramebufferFormat::Rgba16f) {
-        PTVK_TRY(auto cls, renderer->read_classification());
-        drift = predict_half_float_drift(mesh, scene.tf.resolved_for(mesh.scalar_range()), last_cam, renderer->origin(),
-                                         scene.image.width, scene.image.height, cls, pixels);
-        if (drift->warn) std::fprintf(stderr, "ptvk render: warning: %s\n", drift->message.c_str());
-    }
-    RgbaImage img{scene.image.width, scene.image.height, std::move(pixels)};
-    PTVK_CHECK_OK(write_image(out, img, scene.image.background));
+};
 
+// Frame f: renders it (and the raster baseline, when asked), and writes a
+// series' image of its own.
+Result<void> render_frame(RenderSetup& setup, std::uint32_t f, const std::filesystem::path& out, Frames& fr) {
+    const Scene& scene = setup.scene();
+    // A .pvd time series with no orbit and no animation: the frames step
+    // through the time steps; the camera frames the first step loaded, so
+    // it stays still while the data moves.
+    const bool time_series = setup.steps_through_time();
+    if (time_series && fr.count > 1) {
+        const std::size_t step = time_series_step(f, fr.count, setup.source_info().times.size());
+        if (step != setup.source_info().time_index) PTVK_CHECK_OK(setup.load_time_step(step));
+    }
+    PtRenderer& renderer = setup.renderer();
+    const CameraState cam = setup.frame_camera(f, fr.count);
+    // Every step of a series is a picture of its own: no moving-camera shortcuts.
+    renderer.set_moving(!time_series && fr.count > 1 && f + 1 < fr.count);
+    fr.last_cam = cam;
+    PTVK_TRY(fr.last, renderer.render(cam));
+    auto fj = frame_json(fr.last, setup.mesh().tet_count());
+    if (time_series) {
+        fj["time_step"] = setup.source_info().time_index;
+        fj["time"] = setup.source_info().times[setup.source_info().time_index];
+    }
+    const glm::dvec3 eye = cam.eye + setup.origin(), at = cam.target + setup.origin();
+    fj["camera"] = {{"eye", {eye.x, eye.y, eye.z}}, {"target", {at.x, at.y, at.z}}};
+    if (scene.render.raster_baseline) {
+        // The same triangles with trivial shaders, then the frame again so
+        // the image written is the PT one.
+        PTVK_TRY(double base_ms, renderer.render_raster_baseline());
+        fj["ms"]["raster_baseline_draw_submit"] = base_ms;
+        if (f > 0 || fr.count == 1) {
+            fr.baseline_sum += base_ms;
+            fr.draw_sum += fr.last.draw_submit_ms;
+        }
+        PTVK_TRY(fr.last, renderer.render(cam));
+    }
+    if (time_series && fr.count > 1) {
+        // One image per frame beside `out`: out_0000.png, out_0001.png, ...
+        const std::filesystem::path frame_out = series_frame_path(out, f);
+        PTVK_TRY(fr.series_pixels, renderer.read_image());
+        PTVK_CHECK_OK(write_image(frame_out, RgbaImage{scene.image.width, scene.image.height, fr.series_pixels},
+                                  scene.image.background));
+        fj["image"] = frame_out.string();
+    }
+    fr.json.push_back(fj);
+    return success();
+}
+
+nlohmann::json report_json(RenderSetup& setup, const OutputPaths& paths, const Frames& fr,
+                           const std::optional<HalfFloatDrift>& drift) {
+    const Scene& scene = setup.scene();
+    const TetMesh& mesh = setup.mesh();
     nlohmann::json j;
     j["scene"] = scene.path.string();
-    j["image"] = out.string();
-    j["device"] = device_json(*device);
+    j["image"] = paths.image.string();
+    j["device"] = device_json(setup.device());
     j["mesh"] = {{"source", scene.mesh.describe()},
                  {"vertices", mesh.vertex_count()},
                  {"tets", mesh.tet_count()},
@@ -140,32 +140,68 @@ Result<int> run_render(const CommonArgs& a) {
                                  {"warn_above", kHalfFloatWarnAt}};
         if (drift->warn) j["warnings"].push_back(drift->message);
     }
-    j["frames"] = frames_json;
-    j["last_frame"] = frame_json(last, mesh.tet_count());
-    j["memory"] = memory_json(*device, mesh.tet_count());
+    j["frames"] = fr.json;
+    j["last_frame"] = frame_json(fr.last, mesh.tet_count());
+    j["memory"] = memory_json(setup.device(), mesh.tet_count());
     nlohmann::json passes = nlohmann::json::array();
-    for (const auto& p : renderer->passes()) passes.push_back({{"name", p.name}, {"reads", p.reads}, {"writes", p.writes}});
+    for (const auto& p : setup.renderer().passes())
+        passes.push_back({{"name", p.name}, {"reads", p.reads}, {"writes", p.writes}});
     j["passes"] = passes;
-    j["validation_messages"] = device->message_count();
-    std::ofstream(report) << j.dump(2) << "\n";
-    if (!std::ofstream(report, std::ios::app)) return Error::in_file(report.string(), "cannot write the report");
+    j["validation_messages"] = setup.device().message_count();
+    return j;
+}
 
-    if (!a.quiet) {
-        std::printf("device: %s (%s)\n", device->info().name.c_str(), device->info().driver_info.c_str());
-        std::printf("mesh: %zu tets, %u visible, %u discarded, %u transparent, %u near-plane; %s draw\n",
-                    mesh.tet_count(), last.visible, last.per_class[0], last.per_class[6], last.per_class[5],
-                    last.draw_path.c_str());
-        std::printf("frame: %.2f ms (classify %.2f, sort %.2f, draw %.2f) = %.2f M tets/s\n", last.total_ms,
-                    last.classify_submit_ms, last.sort_ms, last.draw_ms, double(mesh.tet_count()) / (last.total_ms * 1e3));
-        std::printf("device bytes per tet: %.1f\n", j["memory"]["bytes_per_tet"].get<double>());
-        if (scene.render.raster_baseline)
-            std::printf("raster-only baseline: %.2f ms per draw vs PT draw %.2f ms (%.2fx), first frame excluded\n",
-                        baseline_sum / std::max(1u, frames - 1), draw_sum / std::max(1u, frames - 1),
-                        draw_sum / std::max(baseline_sum, 1e-9));
-        std::printf("wrote %s and %s\n", out.string().c_str(), report.string().c_str());
+void print_summary(RenderSetup& setup, const OutputPaths& paths, const Frames& fr, double bytes_per_tet) {
+    const vk::Device& device = setup.device();
+    const std::size_t tets = setup.mesh().tet_count();
+    const FrameStats& last = fr.last;
+    std::printf("device: %s (%s)\n", device.info().name.c_str(), device.info().driver_info.c_str());
+    std::printf("mesh: %zu tets, %u visible, %u discarded, %u transparent, %u near-plane; %s draw\n", tets,
+                last.visible, last.per_class[0], last.per_class[6], last.per_class[5], last.draw_path.c_str());
+    std::printf("frame: %.2f ms (classify %.2f, sort %.2f, draw %.2f) = %.2f M tets/s\n", last.total_ms,
+                last.classify_submit_ms, last.sort_ms, last.draw_ms, double(tets) / (last.total_ms * 1e3));
+    std::printf("device bytes per tet: %.1f\n", bytes_per_tet);
+    if (setup.scene().render.raster_baseline)
+        std::printf("raster-only baseline: %.2f ms per draw vs PT draw %.2f ms (%.2fx), first frame excluded\n",
+                    fr.baseline_sum / std::max(1u, fr.count - 1), fr.draw_sum / std::max(1u, fr.count - 1),
+                    fr.draw_sum / std::max(fr.baseline_sum, 1e-9));
+    std::printf("wrote %s and %s\n", paths.image.string().c_str(), paths.report.string().c_str());
+}
+
+Result<int> run_render(const CommonArgs& a) {
+    SceneLoadOptions scene_opts = scene_options(a);
+    if (extra_flag(a, "--baseline")) scene_opts.overrides.push_back("render.raster_baseline=true");
+    // Scene, mesh, glTF context, device and renderer: the same setup the
+    // Python module uses (engine/run/RenderSetup.hpp).
+    PTVK_TRY(auto setup, RenderSetup::load(a.positional[0], scene_opts, device_options(a)));
+    const Scene& scene = setup->scene();
+    const OutputPaths paths = output_paths(a, scene);
+    Frames fr;
+    PTVK_TRY(fr.count, frame_count(a, *setup));
+    for (std::uint32_t f = 0; f < fr.count; ++f) PTVK_CHECK_OK(render_frame(*setup, f, paths.image, fr));
+    // read_image consumes the frame, so a series keeps its last one.
+    std::vector<float> pixels = std::move(fr.series_pixels);
+    if (pixels.empty()) {
+        PTVK_TRY(pixels, setup->renderer().read_image());
     }
-    if (device->validation_enabled() && device->message_count() > 0)
-        return Error{std::to_string(device->message_count()) + " Vulkan validation message(s); failing the run"};
+    // RGBA16F is never silently wrong: predict its drift from this frame's
+    // depth complexity and per-layer alpha (render/HalfFloatDrift.hpp).
+    std::optional<HalfFloatDrift> drift;
+    if (scene.render.framebuffer == FramebufferFormat::Rgba16f) {
+        const TetMesh& mesh = setup->mesh();
+        PTVK_TRY(auto cls, setup->renderer().read_classification());
+        drift = predict_half_float_drift(mesh, scene.tf.resolved_for(mesh.scalar_range()), fr.last_cam,
+                                         setup->origin(), scene.image.width, scene.image.height, cls, pixels);
+        if (drift->warn) std::fprintf(stderr, "ptvk render: warning: %s\n", drift->message.c_str());
+    }
+    PTVK_CHECK_OK(write_image(paths.image, RgbaImage{scene.image.width, scene.image.height, std::move(pixels)},
+                              scene.image.background));
+    const nlohmann::json j = report_json(*setup, paths, fr, drift);
+    std::ofstream(paths.report) << j.dump(2) << "\n";
+    if (!std::ofstream(paths.report, std::ios::app))
+        return Error::in_file(paths.report.string(), "cannot write the report");
+    if (!a.quiet) print_summary(*setup, paths, fr, j["memory"]["bytes_per_tet"].get<double>());
+    PTVK_CHECK_OK(setup->check_validation());
     return 0;
 }
 
@@ -173,7 +209,7 @@ Result<int> run_render(const CommonArgs& a) {
 
 int cmd_render(int argc, char** argv) {
     return run_subcommand(
-        "render", argc, argv, {"--frames"}, {"--baseline"}, true,
+        "render", argc, argv, {"--frames"}, {"--baseline"}, 1,
         "usage: ptvk render SCENE.json [-o out.exr|out.png] [--frames N] [--baseline] [--set k=v] [--validate]\n",
         run_render);
 }
