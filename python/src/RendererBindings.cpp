@@ -158,11 +158,8 @@ public:
     }
 
 private:
-    void check_validation() {
-        const vk::Device& d = setup().device();
-        if (d.validation_enabled() && d.message_count() > 0)
-            throw std::runtime_error(std::to_string(d.message_count()) + " Vulkan validation message(s); failing the run");
-    }
+    // The run's validation policy (RenderSetup::check_validation), as RuntimeError.
+    void check_validation() { unwrap(setup().check_validation(), Failure::Device); }
 
     SceneSource src_;
     std::unique_ptr<RenderSetup> setup_;
