@@ -96,6 +96,176 @@ Result<VkInstance> make_instance(const DeviceOptions& opts, bool& validation) {
     return instance;
 }
 
+// The messenger that counts (and prints) every validation warning and error.
+Result<VkDebugUtilsMessengerEXT> make_messenger(VkInstance instance, Device::MessageSink* sink) {
+    auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    mi.pfnUserCallback = on_message;
+    mi.pUserData = sink;
+    if (!create_messenger) return Error{"vkCreateDebugUtilsMessengerEXT is unavailable"};
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    PTVK_VK_TRY(create_messenger(instance, &mi, nullptr, &messenger), "vkCreateDebugUtilsMessengerEXT");
+    return messenger;
+}
+
+// The device `name` asks for (an index, or a substring of the device name).
+Result<std::uint32_t> device_by_name(const std::vector<VkPhysicalDevice>& pds, const std::string& name) {
+    const bool numeric = std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; });
+    std::string names;
+    for (std::uint32_t i = 0; i < pds.size(); ++i) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(pds[i], &p);
+        names += std::string(i ? ", " : "") + std::to_string(i) + ": " + p.deviceName;
+        if ((numeric && std::to_string(i) == name) || (!numeric && std::string(p.deviceName).find(name) != std::string::npos))
+            return i;
+    }
+    return Error{"--device '" + name + "' matches no Vulkan device (have " + names + ")"};
+}
+
+// The best-ranked Vulkan 1.3 device (type_rank: GPUs first, lavapipe last).
+Result<std::uint32_t> best_device(const std::vector<VkPhysicalDevice>& pds) {
+    std::int64_t chosen = -1;
+    int best = 99;
+    for (std::uint32_t i = 0; i < pds.size(); ++i) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(pds[i], &p);
+        if (p.apiVersion < VK_API_VERSION_1_3) continue;
+        const int rank = type_rank(p.deviceType);
+        if (rank < best) {
+            best = rank;
+            chosen = i;
+        }
+    }
+    if (chosen < 0) return Error{"no Vulkan 1.3 device found"};
+    return static_cast<std::uint32_t>(chosen);
+}
+
+// Choose: explicit index or name substring, else the best-ranked type.
+Result<std::pair<VkPhysicalDevice, std::uint32_t>> choose_physical_device(VkInstance instance, const std::string& name) {
+    std::uint32_t n = 0;
+    vkEnumeratePhysicalDevices(instance, &n, nullptr);
+    if (n == 0) return Error{"no Vulkan device found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)"};
+    std::vector<VkPhysicalDevice> pds(n);
+    vkEnumeratePhysicalDevices(instance, &n, pds.data());
+    PTVK_TRY(const std::uint32_t chosen, name.empty() ? best_device(pds) : device_by_name(pds, name));
+    return std::pair{pds[chosen], chosen};
+}
+
+// Names, versions, the timestamp period and the subgroup properties.
+DeviceInfo read_device_info(VkPhysicalDevice physical, const VkPhysicalDeviceProperties& props, std::uint32_t index) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceSubgroupSizeControlProperties size_control{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
+    driver.pNext = &subgroup;
+    subgroup.pNext = &size_control;
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props2.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(physical, &props2);
+    DeviceInfo info;
+    info.name = props.deviceName;
+    info.driver_name = driver.driverName;
+    info.driver_info = driver.driverInfo;
+    info.api_version = version_string(props.apiVersion);
+    info.type = type_name(props.deviceType);
+    info.index = index;
+    info.timestamp_period_ns = props.limits.timestampPeriod;
+    info.subgroup_size = subgroup.subgroupSize;
+    info.subgroup_stages = subgroup.supportedStages;
+    info.subgroup_ops = subgroup.supportedOperations;
+    info.subgroup_min_size = size_control.minSubgroupSize ? size_control.minSubgroupSize : subgroup.subgroupSize;
+    info.subgroup_max_size = size_control.maxSubgroupSize ? size_control.maxSubgroupSize : subgroup.subgroupSize;
+    return info;
+}
+
+// The core, 1.2 and 1.3 feature structs, chained for vkGetPhysicalDeviceFeatures2
+// and vkCreateDevice. Not copied or moved: the chain points into itself.
+struct FeatureChain {
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    FeatureChain() {
+        f2.pNext = &f12;
+        f12.pNext = &f13;
+    }
+    FeatureChain(const FeatureChain&) = delete;
+    FeatureChain& operator=(const FeatureChain&) = delete;
+};
+
+// Required features: name every missing one.
+Result<void> check_required_features(const FeatureChain& have, const std::string& device_name) {
+    std::string missing;
+    auto need = [&](VkBool32 on, const char* name) {
+        if (!on) missing += std::string(missing.empty() ? "" : ", ") + name;
+    };
+    need(have.f2.features.fragmentStoresAndAtomics, "fragmentStoresAndAtomics");
+    need(have.f2.features.multiDrawIndirect, "multiDrawIndirect");
+    need(have.f2.features.drawIndirectFirstInstance, "drawIndirectFirstInstance");
+    need(have.f13.dynamicRendering, "dynamicRendering");
+    need(have.f13.synchronization2, "synchronization2");
+    need(have.f12.timelineSemaphore, "timelineSemaphore");
+    if (!missing.empty()) return Error{"device '" + device_name + "' lacks required features: " + missing};
+    return success();
+}
+
+// What the device is created with: the required features, and the
+// optional ones the device has.
+void choose_enabled_features(const FeatureChain& have, FeatureChain& e) {
+    e.f13.dynamicRendering = VK_TRUE;
+    e.f13.synchronization2 = VK_TRUE;
+    e.f13.maintenance4 = have.f13.maintenance4;
+    // Optional: the GPU radix sort asks for full subgroups where it can.
+    e.f13.subgroupSizeControl = have.f13.subgroupSizeControl;
+    e.f13.computeFullSubgroups = have.f13.subgroupSizeControl && have.f13.computeFullSubgroups;
+    e.f12.timelineSemaphore = VK_TRUE;
+    e.f12.bufferDeviceAddress = have.f12.bufferDeviceAddress;
+    e.f12.drawIndirectCount = have.f12.drawIndirectCount;
+    e.f12.shaderFloat16 = VK_FALSE;
+    e.f2.features.fragmentStoresAndAtomics = VK_TRUE;
+    e.f2.features.multiDrawIndirect = VK_TRUE;
+    e.f2.features.drawIndirectFirstInstance = VK_TRUE;
+    e.f2.features.shaderInt64 = have.f2.features.shaderInt64;
+    // Optional: only the benchmark's raster baseline writes from a vertex shader.
+    e.f2.features.vertexPipelineStoresAndAtomics = have.f2.features.vertexPipelineStoresAndAtomics;
+}
+
+// One queue family with graphics and compute.
+Result<std::uint32_t> universal_queue_family(VkPhysicalDevice physical, const std::string& device_name) {
+    std::uint32_t qn = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &qn, nullptr);
+    std::vector<VkQueueFamilyProperties> qf(qn);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &qn, qf.data());
+    for (std::uint32_t i = 0; i < qn; ++i)
+        if ((qf[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (qf[i].queueFlags & VK_QUEUE_COMPUTE_BIT) &&
+            qf[i].timestampValidBits > 0)
+            return i;
+    return Error{"device '" + device_name + "' has no graphics+compute queue with timestamps"};
+}
+
+Result<VkDevice> make_logical_device(VkPhysicalDevice physical, std::uint32_t family, const FeatureChain& enabled,
+                                     bool swapchain) {
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qi.queueFamilyIndex = family;
+    qi.queueCount = 1;
+    qi.pQueuePriorities = &priority;
+    std::vector<const char*> exts;
+    if (swapchain) exts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    di.pNext = &enabled.f2;
+    di.queueCreateInfoCount = 1;
+    di.pQueueCreateInfos = &qi;
+    di.enabledExtensionCount = static_cast<std::uint32_t>(exts.size());
+    di.ppEnabledExtensionNames = exts.data();
+    VkDevice device = VK_NULL_HANDLE;
+    PTVK_VK_TRY(vkCreateDevice(physical, &di, nullptr, &device), "vkCreateDevice");
+    return device;
+}
+
 }  // namespace
 
 DeviceOptions device_options_from_env(DeviceOptions base) {
@@ -127,157 +297,26 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& opts) {
     std::unique_ptr<Device> d(new Device());
     d->messages_->print = opts.print_messages;
     PTVK_TRY(d->instance_, make_instance(opts, d->validation_));
-
     if (d->validation_) {
-        auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(d->instance_, "vkCreateDebugUtilsMessengerEXT"));
-        VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-        mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-        mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                         VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-        mi.pfnUserCallback = on_message;
-        mi.pUserData = d->messages_.get();
-        if (!create_messenger) return Error{"vkCreateDebugUtilsMessengerEXT is unavailable"};
-        PTVK_VK_TRY(create_messenger(d->instance_, &mi, nullptr, &d->messenger_), "vkCreateDebugUtilsMessengerEXT");
+        PTVK_TRY(d->messenger_, make_messenger(d->instance_, d->messages_.get()));
     }
-
-    std::uint32_t n = 0;
-    vkEnumeratePhysicalDevices(d->instance_, &n, nullptr);
-    if (n == 0) return Error{"no Vulkan device found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)"};
-    std::vector<VkPhysicalDevice> pds(n);
-    vkEnumeratePhysicalDevices(d->instance_, &n, pds.data());
-
-    // Choose: explicit index or name substring, else the best-ranked type.
-    std::int64_t chosen = -1;
-    if (!opts.device.empty()) {
-        const bool numeric = std::all_of(opts.device.begin(), opts.device.end(), [](char c) { return c >= '0' && c <= '9'; });
-        std::string names;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(pds[i], &p);
-            names += std::string(i ? ", " : "") + std::to_string(i) + ": " + p.deviceName;
-            if ((numeric && std::to_string(i) == opts.device) ||
-                (!numeric && std::string(p.deviceName).find(opts.device) != std::string::npos)) {
-                chosen = i;
-                break;
-            }
-        }
-        if (chosen < 0) return Error{"--device '" + opts.device + "' matches no Vulkan device (have " + names + ")"};
-    } else {
-        int best = 99;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(pds[i], &p);
-            if (p.apiVersion < VK_API_VERSION_1_3) continue;
-            const int rank = type_rank(p.deviceType);
-            if (rank < best) {
-                best = rank;
-                chosen = i;
-            }
-        }
-        if (chosen < 0) return Error{"no Vulkan 1.3 device found"};
-    }
-    d->physical_ = pds[static_cast<std::size_t>(chosen)];
+    PTVK_TRY(const auto chosen, choose_physical_device(d->instance_, opts.device));
+    d->physical_ = chosen.first;
     vkGetPhysicalDeviceProperties(d->physical_, &d->props_);
     vkGetPhysicalDeviceMemoryProperties(d->physical_, &d->mem_props_);
-
-    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-    VkPhysicalDeviceSubgroupSizeControlProperties size_control{
-        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
-    driver.pNext = &subgroup;
-    subgroup.pNext = &size_control;
-    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-    props2.pNext = &driver;
-    vkGetPhysicalDeviceProperties2(d->physical_, &props2);
-    d->info_.name = d->props_.deviceName;
-    d->info_.driver_name = driver.driverName;
-    d->info_.driver_info = driver.driverInfo;
-    d->info_.api_version = version_string(d->props_.apiVersion);
-    d->info_.type = type_name(d->props_.deviceType);
-    d->info_.index = static_cast<std::uint32_t>(chosen);
-    d->info_.timestamp_period_ns = d->props_.limits.timestampPeriod;
-    d->info_.subgroup_size = subgroup.subgroupSize;
-    d->info_.subgroup_stages = subgroup.supportedStages;
-    d->info_.subgroup_ops = subgroup.supportedOperations;
-    d->info_.subgroup_min_size = size_control.minSubgroupSize ? size_control.minSubgroupSize : subgroup.subgroupSize;
-    d->info_.subgroup_max_size = size_control.maxSubgroupSize ? size_control.maxSubgroupSize : subgroup.subgroupSize;
+    d->info_ = read_device_info(d->physical_, d->props_, chosen.second);
     if (d->props_.apiVersion < VK_API_VERSION_1_3)
         return Error{"device '" + d->info_.name + "' supports Vulkan " + d->info_.api_version + "; ptvk needs 1.3"};
 
-    // Required features: name every missing one.
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-    f12.pNext = &f13;
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    f2.pNext = &f12;
-    vkGetPhysicalDeviceFeatures2(d->physical_, &f2);
-    std::string missing;
-    auto need = [&](VkBool32 have, const char* name) {
-        if (!have) missing += std::string(missing.empty() ? "" : ", ") + name;
-    };
-    need(f2.features.fragmentStoresAndAtomics, "fragmentStoresAndAtomics");
-    need(f2.features.multiDrawIndirect, "multiDrawIndirect");
-    need(f2.features.drawIndirectFirstInstance, "drawIndirectFirstInstance");
-    need(f13.dynamicRendering, "dynamicRendering");
-    need(f13.synchronization2, "synchronization2");
-    need(f12.timelineSemaphore, "timelineSemaphore");
-    if (!missing.empty()) return Error{"device '" + d->info_.name + "' lacks required features: " + missing};
-
-    // One queue family with graphics and compute.
-    std::uint32_t qn = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(d->physical_, &qn, nullptr);
-    std::vector<VkQueueFamilyProperties> qf(qn);
-    vkGetPhysicalDeviceQueueFamilyProperties(d->physical_, &qn, qf.data());
-    std::int64_t family = -1;
-    for (std::uint32_t i = 0; i < qn; ++i)
-        if ((qf[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (qf[i].queueFlags & VK_QUEUE_COMPUTE_BIT) &&
-            qf[i].timestampValidBits > 0) {
-            family = i;
-            break;
-        }
-    if (family < 0) return Error{"device '" + d->info_.name + "' has no graphics+compute queue with timestamps"};
-    d->queue_family_ = static_cast<std::uint32_t>(family);
-
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    qi.queueFamilyIndex = d->queue_family_;
-    qi.queueCount = 1;
-    qi.pQueuePriorities = &priority;
-
-    VkPhysicalDeviceVulkan13Features e13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    e13.dynamicRendering = VK_TRUE;
-    e13.synchronization2 = VK_TRUE;
-    e13.maintenance4 = f13.maintenance4;
-    // Optional: the GPU radix sort asks for full subgroups where it can.
-    e13.subgroupSizeControl = f13.subgroupSizeControl;
-    e13.computeFullSubgroups = f13.subgroupSizeControl && f13.computeFullSubgroups;
-    d->info_.full_subgroups = e13.computeFullSubgroups == VK_TRUE;
-    VkPhysicalDeviceVulkan12Features e12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-    e12.pNext = &e13;
-    e12.timelineSemaphore = VK_TRUE;
-    e12.bufferDeviceAddress = f12.bufferDeviceAddress;
-    e12.drawIndirectCount = f12.drawIndirectCount;
-    e12.shaderFloat16 = VK_FALSE;
-    VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    e2.pNext = &e12;
-    e2.features.fragmentStoresAndAtomics = VK_TRUE;
-    e2.features.multiDrawIndirect = VK_TRUE;
-    e2.features.drawIndirectFirstInstance = VK_TRUE;
-    e2.features.shaderInt64 = f2.features.shaderInt64;
-    // Optional: only the benchmark's raster baseline writes from a vertex shader.
-    e2.features.vertexPipelineStoresAndAtomics = f2.features.vertexPipelineStoresAndAtomics;
-    d->enabled_ = e2.features;
-
-    std::vector<const char*> exts;
-    if (opts.swapchain) exts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    di.pNext = &e2;
-    di.queueCreateInfoCount = 1;
-    di.pQueueCreateInfos = &qi;
-    di.enabledExtensionCount = static_cast<std::uint32_t>(exts.size());
-    di.ppEnabledExtensionNames = exts.data();
-    PTVK_VK_TRY(vkCreateDevice(d->physical_, &di, nullptr, &d->device_), "vkCreateDevice");
+    FeatureChain have;
+    vkGetPhysicalDeviceFeatures2(d->physical_, &have.f2);
+    PTVK_CHECK_OK(check_required_features(have, d->info_.name));
+    PTVK_TRY(d->queue_family_, universal_queue_family(d->physical_, d->info_.name));
+    FeatureChain enabled;
+    choose_enabled_features(have, enabled);
+    d->info_.full_subgroups = enabled.f13.computeFullSubgroups == VK_TRUE;
+    d->enabled_ = enabled.f2.features;
+    PTVK_TRY(d->device_, make_logical_device(d->physical_, d->queue_family_, enabled, opts.swapchain));
     vkGetDeviceQueue(d->device_, d->queue_family_, 0, &d->queue_);
     d->memory_ = std::make_unique<MemoryTracker>(d->device_, d->mem_props_);
     return d;
