@@ -7,6 +7,7 @@
 
 #include "mesh/TetMesh.hpp"
 #include "render/PtRenderer.hpp"
+#include "run/RenderSetup.hpp"
 #include "scene/Camera.hpp"
 #include "scene/Scene.hpp"
 #include "vk/Device.hpp"
@@ -56,19 +57,20 @@ inline void look_down_at_slab(Scene& s) {
     s.camera.ortho_height = 0.8;
 }
 
-// Creates a renderer for the scene, renders one frame from its camera and
-// reads the image back.
+// Sets up the scene as `ptvk render` does (engine/run/RenderSetup.hpp) on
+// the test's device, renders one frame from its camera and reads the image
+// back.
 struct Rendered {
     CameraState cam;
     FrameStats stats;
     std::vector<float> pixels;
 };
 inline Result<Rendered> render_scene_once(vk::Device& device, const TetMesh& mesh, const Scene& s) {
-    PTVK_TRY(auto r, PtRenderer::create(device, mesh, s));
+    PTVK_TRY(auto setup, RenderSetup::create_on(device, s, mesh));
     Rendered out;
-    out.cam = make_camera(s.camera, mesh.bounds(), r->origin(), double(s.image.width) / s.image.height);
-    PTVK_TRY(out.stats, r->render(out.cam));
-    PTVK_TRY(out.pixels, r->read_image());
+    out.cam = setup->frame_camera(0, 1);
+    PTVK_TRY(out.stats, setup->renderer().render(out.cam));
+    PTVK_TRY(out.pixels, setup->renderer().read_image());
     return out;
 }
 

@@ -49,18 +49,18 @@ Scene slab_scene(const std::string& gltf) {
 
 struct ContextRender {
     CameraState cam;
+    glm::dvec3 origin{0.0};  // the renderer's recentring origin
     std::vector<float> pixels;
 };
 
 Result<ContextRender> render_with_context(vk::Device& device, const TetMesh& mesh, const Scene& s) {
-    PTVK_TRY(const SceneContext ctx, load_scene_context(s));
-    PTVK_TRY(auto r, PtRenderer::create(device, mesh, s, ctx.opaque()));
+    PTVK_TRY(auto setup, RenderSetup::create_on(device, s, mesh));
     ContextRender out;
-    out.cam = make_camera(ctx.camera_for_frame(s.camera, 0, 1), mesh.bounds(), ctx.depth_bounds(mesh.bounds()),
-                          r->origin(), double(s.image.width) / s.image.height);
-    PTVK_TRY(FrameStats st, r->render(out.cam));
+    out.cam = setup->frame_camera(0, 1);
+    out.origin = setup->origin();
+    PTVK_TRY(FrameStats st, setup->renderer().render(out.cam));
     (void)st;
-    PTVK_TRY(out.pixels, r->read_image());
+    PTVK_TRY(out.pixels, setup->renderer().read_image());
     return out;
 }
 
@@ -121,7 +121,7 @@ TEST_F(VkTest, ReferenceSeesTheOpaqueQuadToo) {
     opt.width = opt.height = 64;
     opt.progress = false;
     opt.opaque = ctx->opaque();
-    auto ref = render_reference(mesh, s.tf.resolved_for(mesh.scalar_range()), got->cam, mesh.bounds().center(), opt);
+    auto ref = render_reference(mesh, s.tf.resolved_for(mesh.scalar_range()), got->cam, got->origin, opt);
     ASSERT_TRUE(ref.ok()) << ref.error().message;
     double worst = 0.0;
     std::size_t differing = 0;

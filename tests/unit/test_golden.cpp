@@ -47,14 +47,11 @@ TEST_P(GoldenTest, MatchesCommittedImage) {
     const double max_abs = tol.at("max_abs"), fail_threshold = tol.at("fail_threshold"),
                  max_fail_fraction = tol.at("max_fail_fraction");
 
-    auto mesh = load_scene_mesh(scene->mesh);
-    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
-    auto r = PtRenderer::create(*device, *mesh, *scene);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    const CameraState cam = make_camera(scene->camera, mesh->bounds(), (*r)->origin(),
-                                        double(scene->image.width) / scene->image.height);
-    ASSERT_TRUE((*r)->render(cam).ok());
-    auto pixels = (*r)->read_image();
+    // The scene as `ptvk render` sets it up (engine/run/RenderSetup.hpp).
+    auto setup = RenderSetup::create_on(*device, *scene, std::nullopt);
+    ASSERT_TRUE(setup.ok()) << setup.error().message;
+    ASSERT_TRUE((*setup)->renderer().render((*setup)->frame_camera(0, 1)).ok());
+    auto pixels = (*setup)->renderer().read_image();
     ASSERT_TRUE(pixels.ok());
     const RgbaImage actual{scene->image.width, scene->image.height, std::move(*pixels)};
 
