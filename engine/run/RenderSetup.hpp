@@ -42,7 +42,7 @@ public:
     // As create(), on a device the caller owns and keeps alive longer than
     // the setup: many setups on one device (ptvk stress, the unit tests).
     // `mutant` is the deliberately broken renderer of a stress case
-    // (engine/stress only; PtRenderer.hpp).
+    // (engine/stress only; render/PtMutant.hpp).
     static Result<std::unique_ptr<RenderSetup>> create_on(vk::Device& device, Scene scene, std::optional<TetMesh> mesh,
                                                           const PtMutant& mutant = {});
     // The two halves of create(), for callers that report the halves'
