@@ -56,11 +56,8 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 # ---------------------------------------------------------------- base library
 # Core utilities, meshes, scenes and the CPU side of PT: no Vulkan, so the
 # fuzz targets and most unit tests build quickly.
-file(GLOB PTVK_BASE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/engine/core/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/mesh/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/scene/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/pt/*.cpp)
+include(${CMAKE_SOURCE_DIR}/cmake/Sources.cmake)
+ptvk_check_sources_listed()
 add_library(ptvk_base STATIC ${PTVK_BASE_SOURCES})
 target_include_directories(ptvk_base PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/shaders)
 target_compile_options(ptvk_base PRIVATE ${PTVK_WARNINGS})
@@ -74,8 +71,7 @@ target_compile_definitions(ptvk_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORC
 if(PTVK_FUZZ)
   # libFuzzer + ASan + UBSan over the loaders only (clang).
   target_compile_options(ptvk_base PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  file(GLOB PTVK_FUZZERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
-  foreach(src ${PTVK_FUZZERS})
+  foreach(src ${PTVK_FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -95,9 +91,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # that fails to compile fails the build with glslang's file:line message.
 set(PTVK_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${PTVK_SHADER_DIR})
-file(GLOB PTVK_SHADER_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag
-     ${CMAKE_SOURCE_DIR}/shaders/*.comp ${CMAKE_SOURCE_DIR}/shaders/*.geom)
 set(PTVK_SHADER_HEADERS "")
 set(PTVK_SHADER_TABLE "")
 set(PTVK_SHADER_INCLUDES "")
@@ -121,14 +114,6 @@ configure_file(${CMAKE_SOURCE_DIR}/engine/vk/ShaderBlobs.cpp.in ${PTVK_SHADER_DI
 add_custom_target(ptvk_shaders DEPENDS ${PTVK_SHADER_HEADERS})
 
 # ---------------------------------------------------------------- engine: Vulkan, images, reference, metrics
-file(GLOB PTVK_GPU_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/engine/vk/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/image/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/reference/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/metrics/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/render/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/stress/*.cpp
-     ${CMAKE_SOURCE_DIR}/engine/run/*.cpp)
 add_library(ptvk_engine STATIC ${PTVK_GPU_SOURCES} ${PTVK_SHADER_DIR}/ShaderBlobs.cpp)
 add_dependencies(ptvk_engine ptvk_shaders)
 target_include_directories(ptvk_engine PRIVATE ${PTVK_SHADER_DIR})
@@ -143,8 +128,6 @@ endif()
 # ---------------------------------------------------------------- CLI
 # engine/app without main.cpp is a library, so the unit tests link the same
 # app code (the explorer's camera controller) the binary does.
-file(GLOB PTVK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/app/*.cpp)
-list(REMOVE_ITEM PTVK_APP_SOURCES ${CMAKE_SOURCE_DIR}/engine/app/main.cpp)
 add_library(ptvk_app STATIC ${PTVK_APP_SOURCES})
 target_compile_options(ptvk_app PRIVATE ${PTVK_WARNINGS})
 # GLFW is for the explorer's window only: the engine libraries stay free of it.

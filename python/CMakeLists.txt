@@ -6,8 +6,8 @@ execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
                 OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)
 
-file(GLOB PTVK_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-nanobind_add_module(_core NB_STATIC ${PTVK_PY_SOURCES})
+nanobind_add_module(_core NB_STATIC
+  src/Arrays.cpp src/Errors.cpp src/ImageBindings.cpp src/MeshBindings.cpp src/Module.cpp src/RendererBindings.cpp)
 # nanobind's headers as system headers: the project's warnings (and
 # -Werror in CI) apply to our sources, not to theirs.
 set_target_properties(nanobind-static PROPERTIES SYSTEM ON)

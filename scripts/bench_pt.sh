@@ -6,13 +6,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SCENE=${1:-scenes/bench/grid48.json}
+BIN=${PTVK_BIN:-./build/ptvk}  # the binary (alternate old and new builds to compare)
 FRAMES=${FRAMES:-36}
 OUT=$(mktemp -d)
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$OUT}
 # PT timings and memory first; the baseline (whose capture buffer and
 # interleaved redraws would disturb both) in a separate run.
-./build/ptvk render "$SCENE" --frames "$FRAMES" -o "$OUT/pt.png" -q
-./build/ptvk render "$SCENE" --frames "$(( FRAMES / 3 + 1 ))" --baseline -o "$OUT/base.png" -q
+"$BIN" render "$SCENE" --frames "$FRAMES" -o "$OUT/pt.png" -q
+"$BIN" render "$SCENE" --frames "$(( FRAMES / 3 + 1 ))" --baseline -o "$OUT/base.png" -q
 /usr/bin/python3 - "$OUT/pt.report.json" "$OUT/base.report.json" <<'PY'
 import json, sys, statistics as st
 j = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))

@@ -13,7 +13,6 @@ endif()
 set(PTVK_SHARED_DATA_DIR "${PTVK_SHARED_DATA_DEFAULT}" CACHE PATH "Root of the outside data sets the tests use")
 
 # Unit tests: one executable, one source file per component.
-file(GLOB PTVK_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ptvk_unit ${PTVK_UNIT_SOURCES})
 target_compile_options(ptvk_unit PRIVATE ${PTVK_WARNINGS})
 target_link_libraries(ptvk_unit PRIVATE ptvk_app PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
@@ -67,8 +66,7 @@ function(ptvk_label label)
 endfunction()
 
 # CLI tests: run the real binary on scenes and files.
-file(GLOB PTVK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
-foreach(t ${PTVK_CLI_TESTS})
+foreach(t ${PTVK_CLI_TEST_FILES})
   include(${t})
 endforeach()
 
