@@ -41,7 +41,8 @@ void perspective_blob_bound(StressCase& k) {
 
 }  // namespace
 
-void add_camera_cases(std::vector<StressCase>& out) {
+// The camera outside the mesh, perspective and orthographic.
+static void add_outside_cases(std::vector<StressCase>& out) {
     for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
         StressCase k;
         k.group = "camera";
@@ -65,6 +66,10 @@ void add_camera_cases(std::vector<StressCase>& out) {
         }
         out.push_back(std::move(k));
     }
+}
+
+// The eye inside the mesh, and the near and far planes cutting it.
+static void add_clip_plane_cases(std::vector<StressCase>& out) {
     {
         StressCase k;
         k.group = "camera";
@@ -141,8 +146,11 @@ void add_camera_cases(std::vector<StressCase>& out) {
         k.mutant = far_cut_off();
         out.push_back(std::move(k));
     }
-    // A close wide-angle camera (fov 90) on one large tet
-    // and on a slab, away from silhouettes, bound 1e-3.
+}
+
+// A close wide-angle camera (fov 90) on one large tet and on a slab, away
+// from silhouettes, bound 1e-3.
+static void add_wide_angle_cases(std::vector<StressCase>& out) {
     {
         StressCase k;
         k.group = "camera";
@@ -186,6 +194,12 @@ void add_camera_cases(std::vector<StressCase>& out) {
         
         out.push_back(std::move(k));
     }
+}
+
+void add_camera_cases(std::vector<StressCase>& out) {
+    add_outside_cases(out);
+    add_clip_plane_cases(out);
+    add_wide_angle_cases(out);
 }
 
 }  // namespace ptvk::stress

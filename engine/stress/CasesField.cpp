@@ -75,7 +75,8 @@ void add_accumulation(std::vector<StressCase>& out) {
     }
 }
 
-void add_scalar_cases(std::vector<StressCase>& out) {
+// Scalars constant, over a huge range, or at a large offset.
+static void add_scalar_range_cases(std::vector<StressCase>& out) {
     {
         StressCase k;
         k.group = "scalar/TF";
@@ -130,6 +131,10 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         k.mutant = raw_scalars();
         out.push_back(std::move(k));
     }
+}
+
+// The TF between its texels, in steps, and with a single control point.
+static void add_tf_sampling_cases(std::vector<StressCase>& out) {
     {
         // Control points between texels (256 texels at
         // u = i/255: 0.25, 0.5 and 0.75 fall between), each on a layer
@@ -213,6 +218,10 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         k.mutant = rgba16f();
         out.push_back(std::move(k));
     }
+}
+
+// Nothing opaque at all, in both colourings.
+static void add_zero_opacity_cases(std::vector<StressCase>& out) {
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
         StressCase k;
         k.group = "scalar/TF";
@@ -223,6 +232,12 @@ void add_scalar_cases(std::vector<StressCase>& out) {
         k.why = "exact: no extinction, the image is the background bit for bit (no mutant: nothing to miss)";
         out.push_back(std::move(k));
     }
+}
+
+void add_scalar_cases(std::vector<StressCase>& out) {
+    add_scalar_range_cases(out);
+    add_tf_sampling_cases(out);
+    add_zero_opacity_cases(out);
 }
 
 void add_ordering(std::vector<StressCase>& out) {
