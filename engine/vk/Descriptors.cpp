@@ -51,26 +51,23 @@ void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, V
     vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
 }
 
-void DescriptorSet::write_storage_image(std::uint32_t binding, VkImageView view) {
-    VkDescriptorImageInfo ii{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+void DescriptorSet::write_image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;
     w.dstBinding = binding;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    w.pImageInfo = &ii;
+    w.descriptorType = type;
+    w.pImageInfo = &info;
     vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
 }
 
+void DescriptorSet::write_storage_image(std::uint32_t binding, VkImageView view) {
+    write_image(binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL});
+}
+
 void DescriptorSet::write_sampled_image(std::uint32_t binding, VkImageView view, VkSampler sampler) {
-    VkDescriptorImageInfo ii{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set_;
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    w.pImageInfo = &ii;
-    vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
+    write_image(binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                {sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
 }  // namespace ptvk::vk

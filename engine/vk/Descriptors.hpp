@@ -33,6 +33,7 @@ public:
     void write_sampled_image(std::uint32_t binding, VkImageView view, VkSampler sampler);
 
 private:
+    void write_image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info);
     Device* device_ = nullptr;
     DescriptorPoolHandle pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
