@@ -62,6 +62,7 @@ set(PTVK_BASE_SOURCES
     engine/scene/GltfTinyGltf.cpp
     engine/scene/SceneContext.cpp
     engine/scene/SceneLoader.cpp
+    engine/scene/SceneNames.cpp
     engine/scene/TfTexels.cpp
     engine/scene/TransferFunction.cpp
     engine/pt/CaseTable.cpp
@@ -183,6 +184,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_render_resource.cpp
     tests/unit/test_render_setup.cpp
     tests/unit/test_scene.cpp
+    tests/unit/test_scene_names.cpp
     tests/unit/test_sorter.cpp
     tests/unit/test_tf_texels.cpp
     tests/unit/test_transparent_cull.cpp

@@ -10,6 +10,7 @@
 #include "render/Report.hpp"
 #include "run/ReferenceCache.hpp"
 #include "run/RenderSetup.hpp"
+#include "scene/SceneNames.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -53,16 +54,16 @@ struct Config {
     std::string colouring, sort, framebuffer;
     std::uint32_t psi = 0, width = 0, height = 0;
     std::string label() const {
-        std::string s = colouring + (colouring == "preintegrated" ? "/psi" + std::to_string(psi) : "") + " " + sort +
+        std::string s = colouring + (from_name<Colouring>(colouring) == Colouring::Preintegrated ? "/psi" + std::to_string(psi) : "") + " " + sort +
                         " " + framebuffer + " " + std::to_string(width) + "x" + std::to_string(height);
         return s;
     }
     // The scene's render options with this configuration's axes set.
     RenderOptions applied_to(RenderOptions r) const {
-        r.colouring = colouring == "average" ? Colouring::Average : Colouring::Preintegrated;
+        r.colouring = from_name<Colouring>(colouring).value();  // the scene loader checked the names
         if (psi) r.psi_size = psi;
         r.sort = sort;
-        r.framebuffer = framebuffer == "rgba32f" ? FramebufferFormat::Rgba32f : FramebufferFormat::Rgba16f;
+        r.framebuffer = from_name<FramebufferFormat>(framebuffer).value();
         return r;
     }
 };
@@ -70,7 +71,7 @@ struct Config {
 std::vector<Config> sweep_configs(const BenchDesc& b) {
     std::vector<Config> configs;
     for (const auto& c : b.colouring)
-        for (std::uint32_t psi : c == "preintegrated" ? b.psi_size : std::vector<std::uint32_t>{0})
+        for (std::uint32_t psi : from_name<Colouring>(c) == Colouring::Preintegrated ? b.psi_size : std::vector<std::uint32_t>{0})
             for (const auto& so : b.sort)
                 for (const auto& fb : b.framebuffer)
                     for (const auto& sz : b.size) configs.push_back({c, so, fb, psi, sz[0], sz[1]});

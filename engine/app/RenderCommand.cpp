@@ -7,6 +7,7 @@
 #include "render/PtRenderer.hpp"
 #include "render/Report.hpp"
 #include "run/RenderSetup.hpp"
+#include "scene/SceneNames.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -132,7 +133,7 @@ nlohmann::json report_json(RenderSetup& setup, const OutputPaths& paths, const F
                  {"dropped_non_finite_tets", mesh.dropped_non_finite_tets}};
     j["size"] = {scene.image.width, scene.image.height};
     j["colouring"] = colouring_name(scene.render.colouring);
-    j["framebuffer"] = scene.render.framebuffer == FramebufferFormat::Rgba32f ? "rgba32f" : "rgba16f";
+    j["framebuffer"] = to_name(scene.render.framebuffer);
     if (drift) {
         j["half_float_drift"] = {{"depth_complexity", drift->depth_complexity},
                                  {"layer_alpha", drift->layer_alpha},

@@ -77,7 +77,8 @@ struct CameraDesc {
 };
 
 enum class Colouring { Average, Preintegrated };
-// The scene-file spelling: "average" or "preintegrated".
+// The scene-file spelling, "average" or "preintegrated": to_name
+// (scene/SceneNames.hpp), which holds every enum's names.
 const char* colouring_name(Colouring c);
 enum class FramebufferFormat { Rgba32f, Rgba16f };
 // How the fan draw gets its vertices (engine/render/PtRenderer.hpp):
@@ -87,7 +88,7 @@ enum class FramebufferFormat { Rgba32f, Rgba16f };
 // order (the lean path, under 64 B/tet). The device sort (gpu-radix)
 // always pulls.
 enum class DrawPath { Indexed, Pull };
-// The scene-file spelling: "indexed" or "pull".
+// The scene-file spelling, "indexed" or "pull": to_name (SceneNames.hpp).
 const char* draw_path_name(DrawPath d);
 
 struct RenderOptions {

@@ -6,6 +6,7 @@
 #include "mesh/TetMesh.hpp"
 #include "pt/Sorter.hpp"
 #include "scene/Scene.hpp"
+#include "scene/SceneNames.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -78,6 +79,19 @@ public:
             list += std::string(list.empty() ? "" : ", ") + a;
         }
         return err(child(key), "must be one of " + list + ", got '" + out + "'");
+    }
+    // A key spelled as in E's name table (SceneNames.hpp); `out` keeps its
+    // value when the key is absent.
+    template <class E>
+    Result<void> named(const std::string& key, E& out) {
+        std::string name;
+        PTVK_CHECK_OK(string(key, name));
+        if (!has(key)) return success();
+        if (const std::optional<E> v = from_name<E>(name)) {
+            out = *v;
+            return success();
+        }
+        return err(child(key), "must be one of " + name_list<E>() + ", got '" + name + "'");
     }
     Result<void> vec3(const std::string& key, glm::dvec3& out) {
         if (!has(key)) return success();
@@ -198,34 +212,29 @@ Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
     ObjectReader r(j, "$.mesh", ctx.file);
     PTVK_CHECK_OK(r.check_object());
     if (r.has("file") == r.has("generator")) return r.err("$.mesh", "needs exactly one of 'file' or 'generator'");
-    std::string split = "five";
     if (r.has("generator")) {
-        split = "six";
         ObjectReader g(r.at("generator"), "$.mesh.generator", ctx.file);
         PTVK_CHECK_OK(g.check_object());
         GridGenerator gen;
-        std::string type = "grid", field = "blobs";
+        std::string type = "grid";
         PTVK_CHECK_OK(g.choice("type", type, {"grid"}));
         PTVK_CHECK_OK(g.uvec3("cells", gen.cells, 1, 1024));
         PTVK_CHECK_OK(g.vec3("min", gen.min));
         PTVK_CHECK_OK(g.vec3("max", gen.max));
-        PTVK_CHECK_OK(g.choice("field", field, {"blobs", "ramp_x", "ramp_z", "constant", "radial"}));
+        PTVK_CHECK_OK(g.named("field", gen.field));
         PTVK_CHECK_OK(g.number("constant", gen.constant));
-        PTVK_CHECK_OK(g.choice("split", split, {"five", "six"}));
+        PTVK_CHECK_OK(g.named("split", gen.split));
         PTVK_CHECK_OK(g.finish());
         for (int i = 0; i < 3; ++i)
             if (!(gen.max[i] > gen.min[i])) return g.err("$.mesh.generator", "max must exceed min on every axis");
         const std::uint64_t cells = std::uint64_t(gen.cells[0]) * gen.cells[1] * gen.cells[2];
         if (cells > 40'000'000ull) return g.err("$.mesh.generator.cells", "more than 4e7 cells");
-        gen.field = parse_generator_field(field).value();
-        gen.split = split == "five" ? HexSplit::Five : HexSplit::Six;
         m.generator = gen;
     } else {
         std::string file;
         PTVK_CHECK_OK(r.string("file", file));
         PTVK_TRY(m.file, ctx.resolve(file, "$.mesh.file"));
-        PTVK_CHECK_OK(r.choice("split", split, {"five", "six"}));
-        m.options.split = split == "five" ? HexSplit::Five : HexSplit::Six;
+        PTVK_CHECK_OK(r.named("split", m.options.split));
         PTVK_CHECK_OK(read_collection_keys(r, m));
     }
     PTVK_CHECK_OK(r.string("scalar", m.options.scalar));
@@ -240,13 +249,8 @@ Result<void> read_mesh(const json& j, const Ctx& ctx, MeshSource& m) {
         return r.err("$.mesh.subdivide_quadratic",
                      "was replaced by \"higher_order\": \"corners\" | \"subdivide\" (true is \"subdivide\"), which "
                      "now covers every quadratic cell type");
-    std::string higher_order = "corners";
-    PTVK_CHECK_OK(r.choice("higher_order", higher_order, {"corners", "subdivide"}));
-    m.options.higher_order = higher_order == "corners" ? HigherOrder::Corners : HigherOrder::Subdivide;
-    std::string non_finite = "error";
-    PTVK_CHECK_OK(r.choice("non_finite", non_finite, {"error", "drop"}));
-    m.options.non_finite =
-        non_finite == "error" ? MeshLoadOptions::NonFinite::Error : MeshLoadOptions::NonFinite::Drop;
+    PTVK_CHECK_OK(r.named("higher_order", m.options.higher_order));
+    PTVK_CHECK_OK(r.named("non_finite", m.options.non_finite));
     if (r.has("raw")) {
         ObjectReader raw(r.at("raw"), "$.mesh.raw", ctx.file);
         PTVK_CHECK_OK(raw.check_object());
@@ -298,9 +302,7 @@ Result<void> read_tf(const json& j, const Ctx& ctx, TransferFunction& tf) {
 Result<void> read_camera(const json& j, const Ctx& ctx, CameraDesc& c) {
     ObjectReader r(j, "$.camera", ctx.file);
     PTVK_CHECK_OK(r.check_object());
-    std::string proj = "perspective";
-    PTVK_CHECK_OK(r.choice("projection", proj, {"perspective", "orthographic"}));
-    c.projection = proj == "perspective" ? Projection::Perspective : Projection::Orthographic;
+    PTVK_CHECK_OK(r.named("projection", c.projection));
     PTVK_CHECK_OK(r.opt_vec3("eye", c.eye));
     PTVK_CHECK_OK(r.opt_vec3("target", c.target));
     PTVK_CHECK_OK(r.vec3("direction", c.direction));
@@ -326,25 +328,27 @@ Result<void> read_camera(const json& j, const Ctx& ctx, CameraDesc& c) {
 Result<void> read_render(const json& j, const Ctx& ctx, RenderOptions& o) {
     ObjectReader r(j, "$.render", ctx.file);
     PTVK_CHECK_OK(r.check_object());
-    std::string colouring = "average", fb = "rgba32f";
-    PTVK_CHECK_OK(r.choice("colouring", colouring, {"average", "preintegrated"}));
-    o.colouring = colouring == "average" ? Colouring::Average : Colouring::Preintegrated;
+    PTVK_CHECK_OK(r.named("colouring", o.colouring));
     PTVK_CHECK_OK(r.uint("psi_size", o.psi_size, 2, 4096));
     PTVK_CHECK_OK(r.string("sort", o.sort));
     if (auto ok = check_sorter_spec(o.sort); !ok) return r.err("$.render.sort", ok.error().message);
-    PTVK_CHECK_OK(r.choice("framebuffer", fb, {"rgba32f", "rgba16f"}));
-    o.framebuffer = fb == "rgba32f" ? FramebufferFormat::Rgba32f : FramebufferFormat::Rgba16f;
+    PTVK_CHECK_OK(r.named("framebuffer", o.framebuffer));
     PTVK_CHECK_OK(r.number("zero_tolerance", o.zero_tolerance, 0.0, 0.1));
     PTVK_CHECK_OK(r.boolean("raster_baseline", o.raster_baseline));
-    std::string draw = draw_path_name(o.draw);
-    PTVK_CHECK_OK(r.choice("draw", draw, {"indexed", "pull"}));
-    o.draw = draw == "indexed" ? DrawPath::Indexed : DrawPath::Pull;
+    PTVK_CHECK_OK(r.named("draw", o.draw));
     PTVK_CHECK_OK(r.boolean("cull_transparent", o.cull_transparent));
     return r.finish();
 }
 
+// Whether `s` is a name in E's table.
+template <class E>
+bool is_name_of(const std::string& s) {
+    return from_name<E>(s).has_value();
+}
+
+// `allowed`, when given, says which strings the list may hold.
 Result<void> read_string_list(ObjectReader& r, const std::string& key, std::vector<std::string>& out,
-                              std::initializer_list<const char*> allowed) {
+                              bool (*allowed)(const std::string&) = nullptr) {
     if (!r.has(key)) return success();
     const json& v = r.at(key);
     const std::string path = r.child(key);
@@ -353,7 +357,7 @@ Result<void> read_string_list(ObjectReader& r, const std::string& key, std::vect
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!v[i].is_string()) return r.err(path + "[" + std::to_string(i) + "]", "must be a string");
         const std::string s = v[i].get<std::string>();
-        if (allowed.size() && std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return s == a; }) == allowed.end())
+        if (allowed && !allowed(s))
             return r.err(path + "[" + std::to_string(i) + "]", "unknown value '" + s + "'");
         out.push_back(s);
     }
@@ -363,12 +367,12 @@ Result<void> read_string_list(ObjectReader& r, const std::string& key, std::vect
 Result<void> read_bench(const json& j, const Ctx& ctx, BenchDesc& b) {
     ObjectReader r(j, "$.bench", ctx.file);
     PTVK_CHECK_OK(r.check_object());
-    PTVK_CHECK_OK(read_string_list(r, "colouring", b.colouring, {"average", "preintegrated"}));
-    PTVK_CHECK_OK(read_string_list(r, "sort", b.sort, {}));
+    PTVK_CHECK_OK(read_string_list(r, "colouring", b.colouring, is_name_of<Colouring>));
+    PTVK_CHECK_OK(read_string_list(r, "sort", b.sort));
     for (std::size_t i = 0; i < b.sort.size(); ++i)
         if (auto ok = check_sorter_spec(b.sort[i]); !ok)
             return r.err("$.bench.sort[" + std::to_string(i) + "]", ok.error().message);
-    PTVK_CHECK_OK(read_string_list(r, "framebuffer", b.framebuffer, {"rgba32f", "rgba16f"}));
+    PTVK_CHECK_OK(read_string_list(r, "framebuffer", b.framebuffer, is_name_of<FramebufferFormat>));
     if (r.has("psi_size")) {
         const json& v = r.at("psi_size");
         if (!v.is_array() || v.empty()) return r.err("$.bench.psi_size", "must be a non-empty array");
@@ -509,9 +513,6 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name, cons
     PTVK_CHECK_OK(r.finish());
     return s;
 }
-
-const char* colouring_name(Colouring c) { return c == Colouring::Average ? "average" : "preintegrated"; }
-const char* draw_path_name(DrawPath d) { return d == DrawPath::Indexed ? "indexed" : "pull"; }
 
 Result<Scene> load_scene(const std::filesystem::path& path, const SceneLoadOptions& opts) {
     PTVK_TRY(std::string text, read_file_bytes(path));
