@@ -150,6 +150,7 @@ public:
     void set_moving(bool moving) override { moving_ = moving; }
     bool last_was_exact() const override { return last_exact_; }
     bool moving() const { return moving_; }
+    std::uint32_t slabs() const { return bucket_.slabs(); }
 
 private:
     std::string name_;
