@@ -142,7 +142,11 @@ set(PTVK_APP_SOURCES
     engine/app/BenchCommand.cpp
     engine/app/Cli.cpp
     engine/app/ExploreCommand.cpp
+    engine/app/Explorer.cpp
     engine/app/ExplorerCamera.cpp
+    engine/app/ExplorerInput.cpp
+    engine/app/ExplorerPresenter.cpp
+    engine/app/ExplorerPresets.cpp
     engine/app/InfoCommand.cpp
     engine/app/ReferenceCommand.cpp
     engine/app/RenderCommand.cpp

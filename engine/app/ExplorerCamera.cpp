@@ -1,5 +1,7 @@
 #include "app/ExplorerCamera.hpp"
 
+#include "scene/SceneNames.hpp"
+
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -22,14 +24,14 @@ nlohmann::ordered_json vec_json(const glm::dvec3& v) { return nlohmann::ordered_
 
 }  // namespace
 
-ExplorerCamera::ExplorerCamera(const CameraDesc& scene_camera, const Bounds& b) : base_(scene_camera) {
+ExplorerCamera::ExplorerCamera(const CameraDesc& scene_camera, const Bounds& b, const glm::dvec3& origin)
+    : base_(scene_camera) {
     base_.orbit = OrbitPath{};
     radius_ = std::max(0.5 * b.diagonal(), 1e-300);
     // make_camera resolves the framing (direction and distance) and replaces
     // an up vector parallel to the view; start from exactly what it chose.
-    const glm::dvec3 origin = b.center();
     const CameraState c = make_camera(base_, b, origin, 1.0);
-    home_target_ = base_.target.value_or(b.center());
+    home_target_ = base_.target.value_or(b.center());  // the target make_camera frames
     home_eye_ = base_.eye ? *base_.eye : c.eye + origin;
     home_up_ = c.up;
     home_ortho_height_ = base_.ortho_height;
@@ -120,7 +122,7 @@ std::string ExplorerCamera::scene_snippet() const {
     // ordered_json keeps the scene file's key order; nlohmann prints doubles
     // in the shortest form that parses back to the same value.
     nlohmann::ordered_json j;
-    j["projection"] = base_.projection == Projection::Orthographic ? "orthographic" : "perspective";
+    j["projection"] = to_name(base_.projection);
     j["eye"] = vec_json(eye_);
     j["target"] = vec_json(target_);
     j["up"] = vec_json(up_);

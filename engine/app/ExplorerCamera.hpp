@@ -22,8 +22,9 @@ namespace ptvk::app {
 class ExplorerCamera {
 public:
     // Starts at frame 0 of the scene camera (its orbit, if any, is dropped:
-    // the user drives the camera now).
-    ExplorerCamera(const CameraDesc& scene_camera, const Bounds& world_bounds);
+    // the user drives the camera now). `origin`: the renderer's recentring
+    // origin (PtRenderer::origin), the frame make_camera resolves it in.
+    ExplorerCamera(const CameraDesc& scene_camera, const Bounds& world_bounds, const glm::dvec3& origin);
 
     // Turntable orbit about the target: `yaw` radians about the up vector,
     // then `pitch` radians raising the eye towards up. The angle between the

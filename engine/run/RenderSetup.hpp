@@ -5,7 +5,7 @@
 // recentring origin has one source, the renderer (PtRenderer::origin), so
 // cameras, the reference and read-backs agree on it.
 //
-// `ptvk render`, `bench`, `reference`, `stress`, the Python module
+// `ptvk render`, `bench`, `reference`, `stress`, `explore`, the Python module
 // (python/) and the unit tests' render helpers all assemble their runs
 // through this, which is what makes a render from Python equal `ptvk
 // render` bit for bit and keeps every reference on the renderer's origin.

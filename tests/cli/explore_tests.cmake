@@ -1,4 +1,4 @@
-# Tests of `ptvk explore` (issue 7). The windowed ones run under a private
+# Tests of `ptvk explore`. The windowed ones run under a private
 # Xvfb (with_xvfb.sh) on lavapipe with the validation layer on; the scripted
 # mode (--frames N) drives the explorer and explore_check.sh compares its
 # screenshot and its presented window with `ptvk render` of the camera it

@@ -54,7 +54,7 @@ double polar_angle_deg(const ExplorerCamera& c) {
 TEST(ExplorerCamera, StartsAtTheSceneCamera) {
     const Bounds b = test_bounds();
     const glm::dvec3 origin = b.center();
-    const ExplorerCamera cam(framed_desc(), b);
+    const ExplorerCamera cam(framed_desc(), b, b.center());
     const CameraState want = make_camera(framed_desc(), b, origin, 1.5, 0);
     const CameraState got = cam.state(b, origin, 1.5);
     EXPECT_LT(max_abs_diff(want.view, got.view), 1e-12);
@@ -70,7 +70,7 @@ TEST(ExplorerCamera, ExplicitSceneEyeIsKeptExactly) {
     CameraDesc d;
     d.eye = glm::dvec3(14.25, -1.5, 9.125);
     d.target = glm::dvec3(10.5, -5.0, 3.0);
-    const ExplorerCamera cam(d, b);
+    const ExplorerCamera cam(d, b, b.center());
     EXPECT_EQ(cam.eye(), *d.eye);
     EXPECT_EQ(cam.target(), *d.target);
     const CameraState want = make_camera(d, b, b.center(), 1.0);
@@ -80,7 +80,7 @@ TEST(ExplorerCamera, ExplicitSceneEyeIsKeptExactly) {
 }
 
 TEST(ExplorerCamera, OrbitKeepsTargetDistanceAndHeight) {
-    ExplorerCamera cam(framed_desc(), test_bounds());
+    ExplorerCamera cam(framed_desc(), test_bounds(), test_bounds().center());
     const glm::dvec3 target = cam.target(), eye0 = cam.eye();
     const double dist = cam.distance();
     cam.orbit(0.7, 0.0);
@@ -90,13 +90,13 @@ TEST(ExplorerCamera, OrbitKeepsTargetDistanceAndHeight) {
     EXPECT_NEAR(glm::dot(cam.eye() - target, cam.up()), glm::dot(eye0 - target, cam.up()), 1e-12 * dist);
     EXPECT_GT(glm::length(cam.eye() - eye0), 0.1 * dist);
     // A whole turn in small steps comes back.
-    ExplorerCamera turn(framed_desc(), test_bounds());
+    ExplorerCamera turn(framed_desc(), test_bounds(), test_bounds().center());
     for (int i = 0; i < 100; ++i) turn.orbit(2.0 * glm::pi<double>() / 100.0, 0.0);
     EXPECT_LT(glm::length(turn.eye() - eye0), 1e-9 * dist);
 }
 
 TEST(ExplorerCamera, PitchRaisesTheEyeAndStopsShortOfThePoles) {
-    ExplorerCamera cam(framed_desc(), test_bounds());
+    ExplorerCamera cam(framed_desc(), test_bounds(), test_bounds().center());
     const double a0 = polar_angle_deg(cam), dist = cam.distance();
     cam.orbit(0.0, glm::radians(10.0));
     EXPECT_NEAR(polar_angle_deg(cam), a0 - 10.0, 1e-9);
@@ -113,7 +113,7 @@ TEST(ExplorerCamera, PitchRaisesTheEyeAndStopsShortOfThePoles) {
 TEST(ExplorerCamera, ZoomScalesTheDistanceWithinLimits) {
     const Bounds b = test_bounds();
     const double radius = 0.5 * b.diagonal();
-    ExplorerCamera cam(framed_desc(), b);
+    ExplorerCamera cam(framed_desc(), b, b.center());
     const double dist = cam.distance();
     const glm::dvec3 dir = glm::normalize(cam.eye() - cam.target());
     cam.zoom(0.5);
@@ -131,7 +131,7 @@ TEST(ExplorerCamera, ZoomScalesTheDistanceWithinLimits) {
 
 TEST(ExplorerCamera, OrthographicZoomScalesTheViewHeight) {
     const Bounds b = test_bounds();
-    ExplorerCamera cam(framed_desc(Projection::Orthographic), b);
+    ExplorerCamera cam(framed_desc(Projection::Orthographic), b, b.center());
     const CameraState s0 = cam.state(b, b.center(), 1.0);
     const double dist = cam.distance();
     cam.zoom(0.5);
@@ -145,7 +145,7 @@ void expect_pan_follows_cursor(Projection p) {
     const Bounds b = test_bounds();
     const glm::dvec3 origin = b.center();
     const double w = 300, h = 200;
-    ExplorerCamera cam(framed_desc(p), b);
+    ExplorerCamera cam(framed_desc(p), b, b.center());
     const glm::dvec3 target0 = cam.target();
     const glm::dvec3 view0 = cam.target() - cam.eye();
     const glm::dvec2 at0 = project(cam.state(b, origin, w / h), target0, origin, w, h);
@@ -167,7 +167,7 @@ TEST(ExplorerCamera, PanMovesThePointUnderTheCursorWithIt) {
 }
 
 TEST(ExplorerCamera, ResetReturnsToTheSceneCamera) {
-    const ExplorerCamera home(framed_desc(), test_bounds());
+    const ExplorerCamera home(framed_desc(), test_bounds(), test_bounds().center());
     ExplorerCamera cam = home;
     cam.orbit(0.3, 0.2);
     cam.zoom(0.7);
@@ -182,7 +182,7 @@ TEST(ExplorerCamera, UpParallelToTheViewIsReplacedLikeMakeCamera) {
     CameraDesc d;
     d.target = b.center();
     d.eye = b.center() + glm::dvec3(0.0, 5.0, 0.0);  // straight above, up = +y
-    ExplorerCamera cam(d, b);
+    ExplorerCamera cam(d, b, b.center());
     EXPECT_EQ(cam.up(), make_camera(d, b, b.center(), 1.0).up);
     cam.orbit(0.4, 0.3);
     cam.pan(3, 4, 64);
@@ -202,7 +202,7 @@ TEST(ExplorerCamera, SceneSnippetReproducesTheViewExactly) {
     const Bounds b = test_bounds();
     const glm::dvec3 origin = b.center();
     for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
-        ExplorerCamera cam(framed_desc(p), b);
+        ExplorerCamera cam(framed_desc(p), b, b.center());
         cam.orbit(0.123456789, -0.3);
         cam.zoom(0.777);
         cam.pan(3.3, -1.7, 97);
