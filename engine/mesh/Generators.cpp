@@ -50,13 +50,4 @@ TetMesh generate_grid(const GridGenerator& g) {
     return m;
 }
 
-Result<GeneratorField> parse_generator_field(const std::string& name) {
-    if (name == "blobs") return GeneratorField::Blobs;
-    if (name == "ramp_x") return GeneratorField::RampX;
-    if (name == "ramp_z") return GeneratorField::RampZ;
-    if (name == "constant") return GeneratorField::Constant;
-    if (name == "radial") return GeneratorField::Radial;
-    return Error{"unknown generator field '" + name + "' (expected blobs, ramp_x, ramp_z, constant, radial)"};
-}
-
 }  // namespace ptvk

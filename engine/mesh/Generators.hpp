@@ -11,6 +11,8 @@
 
 namespace ptvk {
 
+// Scene-file names: "blobs", "ramp_x", "ramp_z", "constant", "radial"
+// (engine/scene/SceneNames.hpp).
 enum class GeneratorField { Blobs, RampX, RampZ, Constant, Radial };
 
 struct GridGenerator {
@@ -25,7 +27,5 @@ struct GridGenerator {
 // Field values lie in [0, 1]. Blobs: a sum of three Gaussians; ramps:
 // linear along x or z from 0 at min to 1 at max; radial: 1 at the centre.
 TetMesh generate_grid(const GridGenerator& g);
-
-Result<GeneratorField> parse_generator_field(const std::string& name);
 
 }  // namespace ptvk

@@ -11,6 +11,7 @@
 #include "render/SceneInputs.hpp"
 #include "render/SortStage.hpp"
 #include "scene/GltfScene.hpp"
+#include "scene/SceneNames.hpp"
 #include "vk/Check.hpp"
 #include "vk/Commands.hpp"
 #include "vk/Descriptors.hpp"
@@ -233,7 +234,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     st.draw_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
     PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
     st.total_ms = ms_since(t_frame);
-    st.draw_path = m.ctx.indexed ? "indexed" : "pull";
+    st.draw_path = to_name(m.ctx.indexed ? DrawPath::Indexed : DrawPath::Pull);
     m.color_valid = true;
     return st;
 }
