@@ -7,68 +7,6 @@
 
 namespace ptvk {
 
-TextReader::TextReader(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {}
-
-void TextReader::skip_space() {
-    while (pos_ < text_.size()) {
-        const char c = text_[pos_];
-        if (c == '\n') {
-            ++line_;
-            ++pos_;
-        } else if (std::isspace(static_cast<unsigned char>(c))) {
-            ++pos_;
-        } else {
-            break;
-        }
-    }
-}
-
-bool TextReader::at_end() {
-    skip_space();
-    return pos_ >= text_.size();
-}
-
-bool TextReader::more_on_line() {
-    while (pos_ < text_.size() && text_[pos_] != '\n' && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-    return pos_ < text_.size() && text_[pos_] != '\n';
-}
-
-std::optional<std::string_view> TextReader::next_token() {
-    skip_space();
-    if (pos_ >= text_.size()) return std::nullopt;
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-    return std::string_view(text_).substr(start, pos_ - start);
-}
-
-std::optional<std::string_view> TextReader::next_line() {
-    if (pos_ >= text_.size()) return std::nullopt;
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
-    std::string_view l = std::string_view(text_).substr(start, pos_ - start);
-    if (pos_ < text_.size()) {
-        ++pos_;
-        ++line_;
-    }
-    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    return l;
-}
-
-std::string_view TextReader::peek_token() {
-    if (at_end()) return {};
-    std::size_t end = pos_;
-    while (end < text_.size() && !std::isspace(static_cast<unsigned char>(text_[end]))) ++end;
-    return std::string_view(text_).substr(pos_, end - pos_);
-}
-
-void TextReader::seek(std::size_t pos) {
-    // Keep the line count right when moving forward.
-    if (pos > text_.size()) pos = text_.size();
-    for (std::size_t i = pos_; i < pos; ++i)
-        if (text_[i] == '\n') ++line_;
-    pos_ = pos;
-}
-
 std::optional<std::int64_t> parse_int(std::string_view s) {
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     std::int64_t v = 0;
@@ -111,12 +49,6 @@ bool iequals(std::string_view a, std::string_view b) {
     for (std::size_t i = 0; i < a.size(); ++i)
         if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
     return true;
-}
-
-std::string quote_token(std::string_view tok) {
-    std::string s(tok.substr(0, 40));
-    if (tok.size() > 40) s += "...";
-    return "'" + s + "'";
 }
 
 Result<std::int64_t> TextReader::next_int(std::string_view what) {

@@ -100,7 +100,7 @@ Result<TetMesh> parse_avs_field(const std::string& name, std::string_view data, 
     std::size_t ext_line = 0;
     std::string label = "value";
 
-    TextReader tr(name, std::string(header));
+    TextReader tr(name, header);
     std::size_t last_line = 1;
     while (true) {
         const std::size_t line_no = tr.line();

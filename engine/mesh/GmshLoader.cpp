@@ -464,7 +464,7 @@ Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
 }  // namespace
 
 Result<TetMesh> parse_gmsh(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    TextReader r(name, std::string(data));
+    TextReader r(name, data);
     const auto magic = r.next_token();
     if (!magic || *magic != "$MeshFormat")
         return r.error("not a gmsh .msh file: expected '$MeshFormat', got " +

@@ -1,6 +1,5 @@
 #include "mesh/LoaderSupport.hpp"
 
-#include <cctype>
 #include <cmath>
 
 namespace ptvk {
@@ -65,8 +64,8 @@ Result<void> expect_end_of_line(TextReader& r, const Where& w) {
 }
 
 std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
     return s;
 }
 

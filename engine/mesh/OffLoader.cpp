@@ -30,7 +30,7 @@ void skip_comments(TextReader& r) {
 }  // namespace
 
 Result<TetMesh> parse_off(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    TextReader r(name, std::string(data));
+    TextReader r(name, data);
     skip_comments(r);
     if (iequals(r.peek_token(), "OFF")) {
         (void)r.next_token();

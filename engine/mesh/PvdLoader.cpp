@@ -69,7 +69,7 @@ Result<TetMesh> parse_pvd(const std::string& name, std::string_view data, const 
         double t = 0.0;
         if (auto ts = xml_attr(*n, "timestep"); ts && !ts->empty()) {
             auto v = parse_double(*ts);
-            if (!v || !std::isfinite(*v)) return f.err(*n, "timestep must be a finite number, got " + xml_quote(*ts));
+            if (!v || !std::isfinite(*v)) return f.err(*n, "timestep must be a finite number, got " + quote_token(*ts));
             t = *v;
         }
         entries.push_back({n, t});

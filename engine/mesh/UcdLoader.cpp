@@ -126,7 +126,7 @@ Result<TetMesh> parse_ucd(const std::string& name, std::string_view data, const 
                                         " bytes, starting with the byte 0x07 that marks binary UCD); only ASCII UCD is "
                                         "read (a first line of 5 counts: nodes cells node-data cell-data model-data), "
                                         "so write it as ASCII UCD or VTK");
-    TextReader r(name, std::string(data));
+    TextReader r(name, data);
     while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
 
     PTVK_TRY(const std::uint64_t nnodes, r.next_uint("the node count"));

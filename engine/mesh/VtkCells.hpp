@@ -1,15 +1,15 @@
 // What the two VTK loaders (legacy .vtk and XML .vtu) share: the VTK cell
-// type table and its conversion to tets, the scalar value types with their
-// raw-byte decoding, and the rules that turn VTK attribute arrays into the
-// engine's point scalars. Private to engine/mesh.
+// type table and its conversion to tets, and the rules that turn VTK
+// attribute arrays into the engine's point scalars (their values are
+// decoded by ValueType.hpp). Private to engine/mesh.
 #pragma once
 
 #include "core/Result.hpp"
 #include "mesh/DerivedPoints.hpp"
 #include "mesh/HigherOrder.hpp"
 #include "mesh/TetMesh.hpp"
+#include "mesh/ValueType.hpp"
 
-#include <bit>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -119,21 +119,5 @@ private:
     std::unordered_set<std::string> used_;
     std::unordered_map<std::string, std::uint64_t> next_suffix_;
 };
-
-// ------------------------------------------------------------ value types
-enum class ValueType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
-
-std::size_t value_size(ValueType t);
-// XML-style name (Float32, Int64, ...), for messages.
-std::string_view value_type_name(ValueType t);
-// The names .vtu files use: Int8 ... Float64 (VTK's vtkXMLDataElement).
-std::optional<ValueType> parse_xml_value_type(std::string_view name);
-
-// Converts `count` packed values of type `t` in byte order `order`.
-void decode_doubles(const char* bytes, std::size_t count, ValueType t, std::endian order, double* out);
-// As integers: returns the index of the first value that is not an integer
-// representable as int64 (a fractional float, a uint64 above INT64_MAX), or
-// `count` when all are.
-std::size_t decode_ints(const char* bytes, std::size_t count, ValueType t, std::endian order, std::int64_t* out);
 
 }  // namespace ptvk::vtk

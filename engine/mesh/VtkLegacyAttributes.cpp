@@ -54,7 +54,7 @@ Result<void> LegacyParser::read_field(Section section) {
 
 Result<void> LegacyParser::read_attribute(std::string_view kw) {
     if (section_ == Section::None)
-        return s_.error(quote(kw) + " must follow POINT_DATA or CELL_DATA");
+        return s_.error(quote_token(kw) + " must follow POINT_DATA or CELL_DATA");
     const std::uint64_t n = section_count();
     auto name_tok = s_.token();
     if (name_tok.empty())
@@ -71,7 +71,7 @@ Result<void> LegacyParser::read_attribute(std::string_view kw) {
         if (ncomp == 0) return s_.error(what + " has 0 components");
         auto lt = s_.token();
         if (!iequals(lt, "LOOKUP_TABLE"))
-            return s_.error("expected 'LOOKUP_TABLE' after " + what + ", got " + quote(lt));
+            return s_.error("expected 'LOOKUP_TABLE' after " + what + ", got " + quote_token(lt));
         if (s_.token().empty()) return s_.error("unexpected end of file, expected the lookup table name");
         if (t.string) return s_.error(what + " has a string type");
         PTVK_TRY(std::vector<double> v, read_doubles(n * ncomp, t, what));

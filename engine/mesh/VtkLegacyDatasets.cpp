@@ -86,7 +86,7 @@ Result<void> LegacyParser::read_cells() {
         PTVK_TRY(LegacyType ot, read_type());
         PTVK_TRY(std::vector<std::int64_t> off, read_ints(a, ot, "OFFSETS"));
         auto kw = s_.token();
-        if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote(kw));
+        if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote_token(kw));
         PTVK_TRY(LegacyType ct, read_type());
         PTVK_TRY(std::vector<std::int64_t> conn, read_ints(b, ct, "CONNECTIVITY"));
         cells_.offsets.resize(a);

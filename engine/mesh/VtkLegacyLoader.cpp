@@ -24,7 +24,7 @@ Result<void> LegacyParser::parse_header() {
     if (!first || first->size() < magic.size() || !iequals(first->substr(0, magic.size()), magic))
         return Error::at_line(s_.name(), 1,
                               "not a legacy VTK file: the first line must start with '# vtk DataFile Version', got " +
-                                  quote(first ? *first : std::string_view{}));
+                                  quote_token(first ? *first : std::string_view{}));
     // Line 2: a free-form title (may be empty).
     if (!s_.line_rest()) return Error::at_line(s_.name(), 2, "unexpected end of file, expected the title line");
     auto fmt = s_.token();
@@ -33,9 +33,9 @@ Result<void> LegacyParser::parse_header() {
     else if (iequals(fmt, "BINARY"))
         binary_ = true;
     else
-        return s_.error("expected 'ASCII' or 'BINARY', got " + quote(fmt));
+        return s_.error("expected 'ASCII' or 'BINARY', got " + quote_token(fmt));
     auto kw = s_.token();
-    if (!iequals(kw, "DATASET")) return s_.error("expected 'DATASET', got " + quote(kw));
+    if (!iequals(kw, "DATASET")) return s_.error("expected 'DATASET', got " + quote_token(kw));
     auto type = s_.token();
     if (iequals(type, "UNSTRUCTURED_GRID"))
         dataset_ = Dataset::Unstructured;
@@ -46,7 +46,7 @@ Result<void> LegacyParser::parse_header() {
     else if (iequals(type, "RECTILINEAR_GRID"))
         dataset_ = Dataset::Rectilinear;
     else
-        return s_.error("DATASET " + quote(type) +
+        return s_.error("DATASET " + quote_token(type) +
                         " is not supported (supported: UNSTRUCTURED_GRID, STRUCTURED_POINTS, STRUCTURED_GRID, "
                         "RECTILINEAR_GRID; POLYDATA holds surfaces, not volumes)");
     return success();
@@ -101,7 +101,7 @@ Result<TetMesh> LegacyParser::parse() {
         } else if (dataset_ == Dataset::StructuredPoints && (iequals(kw, "SPACING") || iequals(kw, "ASPECT_RATIO"))) {
             PTVK_TRY(spacing_, read_triple("a SPACING value"));
         } else {
-            return s_.error("unknown or misplaced keyword " + quote(kw));
+            return s_.error("unknown or misplaced keyword " + quote_token(kw));
         }
     }
     switch (dataset_) {

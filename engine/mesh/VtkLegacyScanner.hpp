@@ -1,7 +1,7 @@
-// The legacy VTK reader's token scanner: whitespace tokens, keyword lines
-// and raw binary runs over one buffer, with the line or byte offset of
-// each item for error messages; the legacy data type names; and array
-// name decoding. Private to engine/mesh (VtkLegacy*.cpp).
+// The legacy VTK reader's token scanner: whitespace tokens and keyword
+// lines (the Tokenizer) and raw binary runs over one buffer, with the line
+// or byte offset of each item for error messages; the legacy data type
+// names; and array name decoding. Private to engine/mesh (VtkLegacy*.cpp).
 #pragma once
 
 #include "core/Result.hpp"
@@ -14,15 +14,6 @@
 
 namespace ptvk::legacy_vtk {
 
-using vtk::ValueType;
-
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
-
-inline std::string quote(std::string_view tok) {
-    std::string s(tok.substr(0, 40));
-    if (tok.size() > 40) s += "...";
-    return "'" + s + "'";
-}
 
 // Where an item started, to report an error about it later.
 struct Mark {
@@ -31,54 +22,34 @@ struct Mark {
     bool binary = false;
 };
 
-// Whitespace tokenizer that can also hand out raw bytes.
+// The Tokenizer, remembering where the last token started, that can also
+// step over raw binary runs.
 class Scanner {
 public:
-    Scanner(const std::string& name, std::string_view data) : name_(name), data_(data) {}
+    Scanner(const std::string& name, std::string_view data) : name_(name), t_(data) {}
 
     const std::string& name() const { return name_; }
-    std::string_view data() const { return data_; }
-    std::size_t pos() const { return pos_; }
-    std::size_t remaining() const { return data_.size() - pos_; }
+    std::string_view data() const { return t_.text(); }
+    std::size_t pos() const { return t_.pos(); }
+    std::size_t remaining() const { return t_.remaining(); }
     bool binary_seen() const { return binary_seen_; }
 
-    void skip_space() {
-        while (pos_ < data_.size() && is_space(data_[pos_])) {
-            if (data_[pos_] == '\n') ++line_;
-            ++pos_;
-        }
-    }
+    void skip_space() { t_.skip_space(); }
     // Next token, empty at the end.
     std::string_view token() {
-        skip_space();
         // At the end, errors keep pointing at the last token read.
-        if (pos_ >= data_.size()) return {};
-        tok_start_ = pos_;
-        tok_line_ = line_;
-        while (pos_ < data_.size() && !is_space(data_[pos_])) ++pos_;
-        return data_.substr(tok_start_, pos_ - tok_start_);
+        if (!t_.skip_space()) return {};
+        tok_start_ = t_.pos();
+        tok_line_ = t_.line();
+        return t_.next_token();
     }
     // True if another token follows on the current line.
-    bool more_on_line() {
-        while (pos_ < data_.size() && data_[pos_] != '\n' && is_space(data_[pos_])) ++pos_;
-        return pos_ < data_.size() && data_[pos_] != '\n';
-    }
+    bool more_on_line() { return t_.more_on_line(); }
     // The rest of the current line, without its newline (and '\r').
-    std::optional<std::string_view> line_rest() {
-        if (pos_ >= data_.size()) return std::nullopt;
-        const std::size_t start = pos_;
-        while (pos_ < data_.size() && data_[pos_] != '\n') ++pos_;
-        std::string_view l = data_.substr(start, pos_ - start);
-        if (pos_ < data_.size()) {
-            ++pos_;
-            ++line_;
-        }
-        if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-        return l;
-    }
-    void skip_line() { (void)line_rest(); }
+    std::optional<std::string_view> line_rest() { return t_.next_line(); }
+    void skip_line() { (void)t_.next_line(); }
     void advance_binary(std::size_t n) {
-        pos_ += n;
+        t_.skip_bytes(n);
         binary_seen_ = true;
     }
 
@@ -93,9 +64,7 @@ public:
 
 private:
     const std::string& name_;
-    std::string_view data_;
-    std::size_t pos_ = 0;
-    std::size_t line_ = 1;
+    Tokenizer t_;
     std::size_t tok_start_ = 0;
     std::size_t tok_line_ = 1;
     bool binary_seen_ = false;

@@ -7,18 +7,16 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <type_traits>
 
 namespace ptvk::legacy_vtk {
 
 namespace {
 
 // The ASCII half of read_doubles and read_ints: `count` whitespace-separated
-// tokens, each parsed as T (parse_double / parse_int) and then checked by
+// tokens, each parsed as T (parse_number) and then checked by
 // `check(token, index, value)`.
 template <class T, class Check>
-Result<std::vector<T>> read_ascii_values(Scanner& s, std::uint64_t count, std::string_view what, const char* kind,
-                                         Check check) {
+Result<std::vector<T>> read_ascii_values(Scanner& s, std::uint64_t count, std::string_view what, Check check) {
     // A number and its separator take at least two bytes.
     if (count > (s.remaining() + 1) / 2)
         return s.error(std::string(what) + ": header declares " + std::to_string(count) + " values, but only " +
@@ -29,12 +27,10 @@ Result<std::vector<T>> read_ascii_values(Scanner& s, std::uint64_t count, std::s
         if (tok.empty())
             return s.error("unexpected end of file after " + std::to_string(i) + " of " + std::to_string(count) + " " +
                            std::string(what) + " values");
-        std::optional<T> v;
-        if constexpr (std::is_same_v<T, double>) v = parse_double(tok);
-        else v = parse_int(tok);
+        const std::optional<T> v = parse_number<T>(tok);
         if (!v)
-            return s.error("expected " + std::string(kind) + " for " + std::string(what) + " value " +
-                           std::to_string(i) + ", got " + quote(tok));
+            return s.error("expected " + std::string(number_kind<T>()) + " for " + std::string(what) + " value " +
+                           std::to_string(i) + ", got " + quote_token(tok));
         PTVK_CHECK_OK(check(tok, i, *v));
         out[i] = *v;
     }
@@ -47,7 +43,7 @@ Result<LegacyType> LegacyParser::read_type() {
     auto tok = s_.token();
     if (tok.empty()) return s_.error("unexpected end of file, expected a data type");
     auto t = parse_legacy_type(tok);
-    if (!t) return s_.error("unknown data type " + quote(tok));
+    if (!t) return s_.error("unknown data type " + quote_token(tok));
     return *t;
 }
 
@@ -55,7 +51,7 @@ Result<std::uint64_t> LegacyParser::read_count(std::string_view what, std::uint6
     auto tok = s_.token();
     if (tok.empty()) return s_.error("unexpected end of file, expected " + std::string(what));
     auto v = parse_int(tok);
-    if (!v) return s_.error("expected an integer for " + std::string(what) + ", got " + quote(tok));
+    if (!v) return s_.error("expected an integer for " + std::string(what) + ", got " + quote_token(tok));
     if (*v < 0) return s_.error(std::string(what) + " must not be negative, got " + std::to_string(*v));
     if (static_cast<std::uint64_t>(*v) > max)
         return s_.error(std::string(what) + " " + std::to_string(*v) + " is too large (at most " + std::to_string(max) +
@@ -79,11 +75,11 @@ Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, cons
     std::vector<double> out;
     if (binary_) {
         if (t.bit) return s_.error(std::string(what) + ": binary 'bit' arrays are not supported");
-        const std::size_t size = vtk::value_size(t.type);
+        const std::size_t size = value_size(t.type);
         PTVK_CHECK_OK(begin_binary(count, size, what));
         const std::size_t start = s_.pos();
         out.resize(count);
-        vtk::decode_doubles(s_.data().data() + start, count, t.type, std::endian::big, out.data());
+        decode_doubles(s_.data().data() + start, count, t.type, std::endian::big, out.data());
         for (std::size_t i = 0; finite && i < count; ++i)
             if (!std::isfinite(out[i]))
                 return s_.error_at_byte(start + i * size,
@@ -91,10 +87,10 @@ Result<std::vector<double>> LegacyParser::read_doubles(std::uint64_t count, cons
         s_.advance_binary(count * size);
         return out;
     }
-    return read_ascii_values<double>(s_, count, what, "a number", [&](std::string_view tok, std::size_t i,
+    return read_ascii_values<double>(s_, count, what, [&](std::string_view tok, std::size_t i,
                                                                     double v) -> Result<void> {
         if (finite && !std::isfinite(v))
-            return s_.error(std::string(what) + " value " + std::to_string(i) + " is not finite (" + quote(tok) + ")");
+            return s_.error(std::string(what) + " value " + std::to_string(i) + " is not finite (" + quote_token(tok) + ")");
         return success();
     });
 }
@@ -104,18 +100,18 @@ Result<std::vector<std::int64_t>> LegacyParser::read_ints(std::uint64_t count, c
     if (t.string || t.bit) return s_.error(std::string(what) + ": expected an integer data type");
     std::vector<std::int64_t> out;
     if (binary_) {
-        const std::size_t size = vtk::value_size(t.type);
+        const std::size_t size = value_size(t.type);
         PTVK_CHECK_OK(begin_binary(count, size, what));
         const std::size_t start = s_.pos();
         out.resize(count);
-        const std::size_t bad = vtk::decode_ints(s_.data().data() + start, count, t.type, std::endian::big, out.data());
+        const std::size_t bad = decode_ints(s_.data().data() + start, count, t.type, std::endian::big, out.data());
         if (bad != count)
             return s_.error_at_byte(start + bad * size,
                                     std::string(what) + " value " + std::to_string(bad) + " is not an integer id");
         s_.advance_binary(count * size);
         return out;
     }
-    return read_ascii_values<std::int64_t>(s_, count, what, "an integer",
+    return read_ascii_values<std::int64_t>(s_, count, what,
                                            [](std::string_view, std::size_t, std::int64_t) { return success(); });
 }
 
@@ -138,7 +134,7 @@ Result<void> LegacyParser::skip_values(std::uint64_t count, const LegacyType& t,
             s_.advance_binary(bytes);
             return success();
         }
-        const std::size_t size = vtk::value_size(t.type);
+        const std::size_t size = value_size(t.type);
         PTVK_CHECK_OK(begin_binary(count, size, what));
         s_.advance_binary(count * size);
         return success();
@@ -153,7 +149,7 @@ Result<void> LegacyParser::skip_values(std::uint64_t count, const LegacyType& t,
                             " " + std::string(what) + " values");
         if (!parse_double(tok))
             return s_.error("expected a number for " + std::string(what) + " value " + std::to_string(i) + ", got " +
-                            quote(tok));
+                            quote_token(tok));
     }
     return success();
 }
@@ -175,8 +171,8 @@ Result<std::array<double, 3>> LegacyParser::read_triple(std::string_view what) {
         auto tok = s_.token();
         if (tok.empty()) return s_.error("unexpected end of file, expected " + std::string(what));
         auto d = parse_double(tok);
-        if (!d) return s_.error("expected a number for " + std::string(what) + ", got " + quote(tok));
-        if (!std::isfinite(*d)) return s_.error(std::string(what) + " is not finite (" + quote(tok) + ")");
+        if (!d) return s_.error("expected a number for " + std::string(what) + ", got " + quote_token(tok));
+        if (!std::isfinite(*d)) return s_.error(std::string(what) + " is not finite (" + quote_token(tok) + ")");
         v[static_cast<std::size_t>(i)] = *d;
     }
     return v;

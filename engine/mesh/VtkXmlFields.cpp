@@ -20,7 +20,7 @@ Result<void> VtkXmlFieldSet::read(VtkXmlFile& file, const XmlNode& section, bool
         if (a.name.empty()) a.name = std::string(per_cell ? "cell_array_" : "point_array_") + std::to_string(unnamed++);
         if (count > (std::uint64_t(1) << 40)) return file.err(n, "DataArray '" + a.name + "' has too many tuples");
         const std::string what = "DataArray '" + a.name + "'";
-        PTVK_TRY(std::vector<double> v, file.read_doubles(a, count * a.ncomp, what, false));
+        PTVK_TRY(std::vector<double> v, file.read_values<double>(a, count * a.ncomp, what, false));
         std::string fname = a.ncomp > 1 ? a.name + "_magnitude" : a.name;
         std::vector<double> mag = vtk::tuple_magnitudes(v, a.ncomp);
         // An array that is not in every piece is dropped at the end.

@@ -6,31 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace ptvk {
 
 namespace {
-
-// ASCII array text: whitespace-separated numbers, line-counted for errors.
-class AsciiValues {
-public:
-    AsciiValues(std::string_view text, std::size_t line) : t_(text), line_(line) {}
-    std::string_view next() {
-        while (pos_ < t_.size() && is_xml_space(t_[pos_])) {
-            if (t_[pos_] == '\n') ++line_;
-            ++pos_;
-        }
-        const std::size_t start = pos_;
-        while (pos_ < t_.size() && !is_xml_space(t_[pos_])) ++pos_;
-        return t_.substr(start, pos_ - start);
-    }
-    std::size_t line() const { return line_; }
-
-private:
-    std::string_view t_;
-    std::size_t pos_ = 0;
-    std::size_t line_;
-};
 
 std::string type_list(std::initializer_list<std::string_view> accepted) {
     std::string s;
@@ -57,7 +37,7 @@ Result<std::uint64_t> VtkXmlFile::uint_attr(const XmlNode& n, std::string_view k
     auto v = xml_attr(n, key);
     if (!v) return err(n, "<" + std::string(n.name) + "> has no " + std::string(key) + " attribute");
     auto i = parse_int(*v);
-    if (!i || *i < 0) return err(n, std::string(key) + " must be a non-negative integer, got " + xml_quote(*v));
+    if (!i || *i < 0) return err(n, std::string(key) + " must be a non-negative integer, got " + quote_token(*v));
     if (static_cast<std::uint64_t>(*i) > max)
         return err(n, std::string(key) + " " + std::to_string(*i) + " is too large (at most " + std::to_string(max) +
                           ")");
@@ -70,22 +50,22 @@ Result<void> VtkXmlFile::read_root(std::initializer_list<std::string_view> accep
     auto type = xml_attr(root, "type");
     if (!type) return err(root, "<VTKFile> has no type attribute");
     if (std::find(accepted.begin(), accepted.end(), *type) == accepted.end())
-        return err(root, "VTKFile type " + xml_quote(*type) + " is not supported (only " + type_list(accepted) + ")");
+        return err(root, "VTKFile type " + quote_token(*type) + " is not supported (only " + type_list(accepted) + ")");
     type_ = *type;
     PayloadEncoding enc;
     if (auto bo = xml_attr(root, "byte_order")) {
         if (*bo == "LittleEndian") enc.order = std::endian::little;
         else if (*bo == "BigEndian") enc.order = std::endian::big;
-        else return err(root, "byte_order must be LittleEndian or BigEndian, got " + xml_quote(*bo));
+        else return err(root, "byte_order must be LittleEndian or BigEndian, got " + quote_token(*bo));
     }
     if (auto ht = xml_attr(root, "header_type")) {
         if (*ht == "UInt32") enc.header_size = 4;
         else if (*ht == "UInt64") enc.header_size = 8;
-        else return err(root, "header_type must be UInt32 or UInt64, got " + xml_quote(*ht));
+        else return err(root, "header_type must be UInt32 or UInt64, got " + quote_token(*ht));
     }
     if (auto c = xml_attr(root, "compressor"); c && !c->empty()) {
         if (*c != "vtkZLibDataCompressor")
-            return err(root, "compressor " + xml_quote(*c) + " is not supported (only vtkZLibDataCompressor)");
+            return err(root, "compressor " + quote_token(*c) + " is not supported (only vtkZLibDataCompressor)");
         enc.compressed = true;
     }
     if (doc_.has_opaque) {
@@ -93,7 +73,7 @@ Result<void> VtkXmlFile::read_root(std::initializer_list<std::string_view> accep
         auto e = xml_attr(ap, "encoding");
         if (!e || *e == "raw") appended_base64_ = false;
         else if (*e == "base64") appended_base64_ = true;
-        else return err(ap, "AppendedData encoding must be raw or base64, got " + xml_quote(*e));
+        else return err(ap, "AppendedData encoding must be raw or base64, got " + quote_token(*e));
     }
     decoder_ = PayloadDecoder(name_, data_.size(), enc);
     return success();
@@ -107,10 +87,10 @@ Result<DataArrayInfo> VtkXmlFile::array_info(const XmlNode& n) const {
     if (!type) return err(n, "<" + std::string(n.name) + "> has no type attribute");
     if (*type == "String") {
         a.is_string = true;
-    } else if (auto t = vtk::parse_xml_value_type(*type)) {
+    } else if (auto t = parse_xml_value_type(*type)) {
         a.type = *t;
     } else {
-        return err(n, "DataArray '" + a.name + "' has unknown type " + xml_quote(*type) +
+        return err(n, "DataArray '" + a.name + "' has unknown type " + quote_token(*type) +
                           " (expected Int8..Int64, UInt8..UInt64, Float32 or Float64)");
     }
     if (xml_attr(n, "NumberOfComponents")) {
@@ -123,7 +103,7 @@ Result<DataArrayInfo> VtkXmlFile::array_info(const XmlNode& n) const {
     if (*fmt == "ascii") a.format = DataArrayFormat::Ascii;
     else if (*fmt == "binary") a.format = DataArrayFormat::Binary;
     else if (*fmt == "appended") a.format = DataArrayFormat::Appended;
-    else return err(n, "DataArray '" + a.name + "' has unknown format " + xml_quote(*fmt) + " (ascii, binary, appended)");
+    else return err(n, "DataArray '" + a.name + "' has unknown format " + quote_token(*fmt) + " (ascii, binary, appended)");
     if (a.format == DataArrayFormat::Appended) {
         if (!doc_.has_opaque) return err(n, "DataArray '" + a.name + "' is appended, but there is no <AppendedData>");
         PTVK_TRY(a.offset, uint_attr(n, "offset", std::numeric_limits<std::int64_t>::max()));
@@ -140,7 +120,7 @@ Result<std::string_view> VtkXmlFile::node_text(const XmlNode& n, std::string& st
     std::size_t nonblank = 0;
     for (const auto& seg : n.text) {
         const std::string_view t = data_.substr(seg.begin, seg.end - seg.begin);
-        if (std::any_of(t.begin(), t.end(), [](char c) { return !is_xml_space(c); })) {
+        if (std::any_of(t.begin(), t.end(), [](char c) { return !is_space(c); })) {
             ++nonblank;
             if (!only) only = &seg;
         }
@@ -158,7 +138,7 @@ Result<std::string_view> VtkXmlFile::node_text(const XmlNode& n, std::string& st
 }
 
 Result<std::string_view> VtkXmlFile::binary_bytes(const DataArrayInfo& a, std::uint64_t count, std::string& storage) {
-    const std::size_t size = vtk::value_size(a.type);
+    const std::size_t size = value_size(a.type);
     if (count > (std::uint64_t(1) << 60) / size)
         return err(*a.node, "DataArray '" + a.name + "' is too large (" + std::to_string(count) + " values)");
     const std::uint64_t nbytes = count * size;
@@ -194,75 +174,60 @@ Result<std::string_view> VtkXmlFile::ascii_text(const DataArrayInfo& a, std::uin
     return text;
 }
 
-Result<std::vector<double>> VtkXmlFile::read_doubles(const DataArrayInfo& a, std::uint64_t count,
-                                                     std::string_view what, bool finite_only) {
-    std::vector<double> out;
-    if (a.format == DataArrayFormat::Ascii) {
-        std::string storage;
-        std::size_t line = 0;
-        PTVK_TRY(std::string_view text, ascii_text(a, count, what, storage, line));
-        out.resize(count);
-        AsciiValues vals(text, line);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::string_view tok = vals.next();
-            if (tok.empty())
-                return Error::at_line(name_, vals.line(), std::string(what) + ": only " + std::to_string(i) + " of " +
-                                                              std::to_string(count) + " values");
-            auto v = parse_double(tok);
-            if (!v)
-                return Error::at_line(name_, vals.line(), "expected a number for " + std::string(what) + " value " +
-                                                              std::to_string(i) + ", got " + xml_quote(tok));
+template <class T>
+Result<std::vector<T>> VtkXmlFile::ascii_values(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
+                                                bool finite_only) const {
+    std::string storage;
+    std::size_t line = 0;
+    PTVK_TRY(std::string_view text, ascii_text(a, count, what, storage, line));
+    std::vector<T> out(count);
+    Tokenizer vals(text, line);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::string_view tok = vals.next_token();
+        if (tok.empty())
+            return Error::at_line(name_, vals.line(), std::string(what) + ": only " + std::to_string(i) + " of " +
+                                                          std::to_string(count) + " values");
+        const std::optional<T> v = parse_number<T>(tok);
+        if (!v)
+            return Error::at_line(name_, vals.line(), "expected " + std::string(number_kind<T>()) + " for " +
+                                                          std::string(what) + " value " + std::to_string(i) +
+                                                          ", got " + quote_token(tok));
+        if constexpr (std::is_same_v<T, double>)
             if (finite_only && !std::isfinite(*v))
                 return Error::at_line(name_, vals.line(), std::string(what) + " value " + std::to_string(i) +
-                                                              " is not finite (" + xml_quote(tok) + ")");
-            out[i] = *v;
-        }
-        if (!vals.next().empty())
-            return Error::at_line(name_, vals.line(), std::string(what) + ": more than the " + std::to_string(count) +
-                                                          " values expected");
-        return out;
+                                                              " is not finite (" + quote_token(tok) + ")");
+        out[i] = *v;
     }
-    std::string storage;
-    PTVK_TRY(std::string_view bytes, binary_bytes(a, count, storage));
-    out.resize(count);
-    vtk::decode_doubles(bytes.data(), count, a.type, decoder_.encoding().order, out.data());
-    for (std::size_t i = 0; i < count; ++i)
-        if (finite_only && !std::isfinite(out[i]))
-            return err(*a.node, std::string(what) + " value " + std::to_string(i) + " is not finite");
+    if (!vals.next_token().empty())
+        return Error::at_line(name_, vals.line(), std::string(what) + ": more than the " + std::to_string(count) +
+                                                      " values expected");
     return out;
 }
 
-Result<std::vector<std::int64_t>> VtkXmlFile::read_ints(const DataArrayInfo& a, std::uint64_t count,
-                                                        std::string_view what) {
-    std::vector<std::int64_t> out;
-    if (a.format == DataArrayFormat::Ascii) {
-        std::string storage;
-        std::size_t line = 0;
-        PTVK_TRY(std::string_view text, ascii_text(a, count, what, storage, line));
-        out.resize(count);
-        AsciiValues vals(text, line);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::string_view tok = vals.next();
-            if (tok.empty())
-                return Error::at_line(name_, vals.line(), std::string(what) + ": only " + std::to_string(i) + " of " +
-                                                              std::to_string(count) + " values");
-            auto v = parse_int(tok);
-            if (!v)
-                return Error::at_line(name_, vals.line(), "expected an integer for " + std::string(what) + " value " +
-                                                              std::to_string(i) + ", got " + xml_quote(tok));
-            out[i] = *v;
-        }
-        if (!vals.next().empty())
-            return Error::at_line(name_, vals.line(), std::string(what) + ": more than the " + std::to_string(count) +
-                                                          " values expected");
-        return out;
-    }
+template <class T>
+Result<std::vector<T>> VtkXmlFile::read_values(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
+                                               bool finite_only) {
+    if (a.format == DataArrayFormat::Ascii) return ascii_values<T>(a, count, what, finite_only);
     std::string storage;
     PTVK_TRY(std::string_view bytes, binary_bytes(a, count, storage));
-    out.resize(count);
-    const std::size_t bad = vtk::decode_ints(bytes.data(), count, a.type, decoder_.encoding().order, out.data());
-    if (bad != count) return err(*a.node, std::string(what) + " value " + std::to_string(bad) + " is not an integer");
+    std::vector<T> out(count);
+    const std::endian order = decoder_.encoding().order;
+    if constexpr (std::is_same_v<T, double>) {
+        decode_doubles(bytes.data(), count, a.type, order, out.data());
+        for (std::size_t i = 0; finite_only && i < count; ++i)
+            if (!std::isfinite(out[i]))
+                return err(*a.node, std::string(what) + " value " + std::to_string(i) + " is not finite");
+    } else {
+        const std::size_t bad = decode_ints(bytes.data(), count, a.type, order, out.data());
+        if (bad != count)
+            return err(*a.node, std::string(what) + " value " + std::to_string(bad) + " is not an integer");
+    }
     return out;
 }
+
+template Result<std::vector<double>> VtkXmlFile::read_values<double>(const DataArrayInfo&, std::uint64_t,
+                                                                     std::string_view, bool);
+template Result<std::vector<std::int64_t>> VtkXmlFile::read_values<std::int64_t>(const DataArrayInfo&, std::uint64_t,
+                                                                                 std::string_view, bool);
 
 }  // namespace ptvk

@@ -27,7 +27,7 @@ enum class DataArrayFormat { Ascii, Binary, Appended };
 struct DataArrayInfo {
     const XmlNode* node = nullptr;
     std::string name;
-    vtk::ValueType type = vtk::ValueType::Float32;
+    ValueType type = ValueType::Float32;
     bool is_string = false;
     std::uint64_t ncomp = 1;
     DataArrayFormat format = DataArrayFormat::Ascii;
@@ -53,13 +53,14 @@ public:
     Result<std::uint64_t> uint_attr(const XmlNode& n, std::string_view key, std::uint64_t max) const;
 
     Result<DataArrayInfo> array_info(const XmlNode& n) const;
-    // Exactly `count` values; `what` names the array in errors. Doubles
-    // must be finite when `finite_only` (coordinates); a data array may
-    // hold NaN or Inf, which only the selected scalar refuses
-    // (TetMesh::validate, MeshLoadOptions::non_finite). Integers exact.
-    Result<std::vector<double>> read_doubles(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
-                                             bool finite_only = true);
-    Result<std::vector<std::int64_t>> read_ints(const DataArrayInfo& a, std::uint64_t count, std::string_view what);
+    // Exactly `count` values of T (double or std::int64_t); `what` names
+    // the array in errors. Doubles must be finite when `finite_only`
+    // (coordinates); a data array may hold NaN or Inf, which only the
+    // selected scalar refuses (TetMesh::validate, MeshLoadOptions::non_finite).
+    // Integers must be exact (no fraction, within int64).
+    template <class T>
+    Result<std::vector<T>> read_values(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
+                                       bool finite_only = true);
 
 private:
     VtkXmlFile(const std::string& name, std::string_view data);
@@ -69,6 +70,9 @@ private:
     Result<std::string_view> binary_bytes(const DataArrayInfo& a, std::uint64_t count, std::string& storage);
     Result<std::string_view> ascii_text(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
                                         std::string& storage, std::size_t& line) const;
+    template <class T>
+    Result<std::vector<T>> ascii_values(const DataArrayInfo& a, std::uint64_t count, std::string_view what,
+                                        bool finite_only) const;
 
     std::string name_;
     std::string_view data_;

@@ -54,18 +54,18 @@ Result<Extent> read_extent(const VtkXmlFile& f, const XmlNode& n, std::string_vi
     if (!v) return f.err(n, "<" + std::string(n.name) + "> has no " + std::string(key) + " attribute");
     const auto words = split_words(*v);
     if (words.size() != 6)
-        return f.err(n, std::string(key) + " must be six integers (x0 x1 y0 y1 z0 z1), got " + xml_quote(*v));
+        return f.err(n, std::string(key) + " must be six integers (x0 x1 y0 y1 z0 z1), got " + quote_token(*v));
     Extent e;
     constexpr std::int64_t kLimit = std::int64_t(1) << 40;
     for (int a = 0; a < 3; ++a) {
         auto lo = parse_int(words[2 * a]), hi = parse_int(words[2 * a + 1]);
         if (!lo || !hi || std::abs(*lo) > kLimit || std::abs(*hi) > kLimit)
-            return f.err(n, std::string(key) + " must be six integers (x0 x1 y0 y1 z0 z1), got " + xml_quote(*v));
+            return f.err(n, std::string(key) + " must be six integers (x0 x1 y0 y1 z0 z1), got " + quote_token(*v));
         if (*hi < *lo)
-            return f.err(n, std::string(key) + " " + xml_quote(*v) + ": axis " + std::to_string(a) + " ends (" +
+            return f.err(n, std::string(key) + " " + quote_token(*v) + ": axis " + std::to_string(a) + " ends (" +
                                 std::to_string(*hi) + ") before it starts (" + std::to_string(*lo) + ")");
         if (*hi - *lo >= (std::int64_t(1) << 31))
-            return f.err(n, std::string(key) + " " + xml_quote(*v) + ": axis " + std::to_string(a) +
+            return f.err(n, std::string(key) + " " + quote_token(*v) + ": axis " + std::to_string(a) +
                                 " has more than 2^31 points");
         e.lo[a] = *lo;
         e.hi[a] = *hi;
@@ -73,7 +73,7 @@ Result<Extent> read_extent(const VtkXmlFile& f, const XmlNode& n, std::string_vi
     // Each axis is below 2^31 points, so the product of two cannot overflow.
     const auto d = e.dims();
     if (std::uint64_t(d[0]) * d[1] > (std::uint64_t(1) << 40) / d[2])
-        return f.err(n, std::string(key) + " " + xml_quote(*v) + " has more than 2^40 points");
+        return f.err(n, std::string(key) + " " + quote_token(*v) + " has more than 2^40 points");
     return e;
 }
 
@@ -86,13 +86,13 @@ Result<std::vector<double>> read_real_list(const VtkXmlFile& f, const XmlNode& n
     }
     const auto words = split_words(*v);
     if (words.size() != n)
-        return f.err(node, std::string(key) + " must be " + std::to_string(n) + " numbers, got " + xml_quote(*v));
+        return f.err(node, std::string(key) + " must be " + std::to_string(n) + " numbers, got " + quote_token(*v));
     std::vector<double> out;
     for (auto w : words) {
         auto d = parse_double(w);
         if (!d || !std::isfinite(*d))
             return f.err(node, std::string(key) + " must be " + std::to_string(n) + " finite numbers, got " +
-                                   xml_quote(*v));
+                                   quote_token(*v));
         out.push_back(*d);
     }
     return out;

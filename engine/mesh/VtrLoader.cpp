@@ -30,7 +30,7 @@ Result<void> rectilinear_points(VtkXmlFile& f, const XmlNode&, const XmlNode& pi
         if (info.ncomp != 1)
             return f.err(*arrays[a], std::string("the ") + kAxis[a] + " coordinates have " +
                                          std::to_string(info.ncomp) + " components, not 1");
-        PTVK_TRY(axis[a], f.read_doubles(info, d[a], std::string(kAxis[a]) + " coordinates"));
+        PTVK_TRY(axis[a], f.read_values<double>(info, d[a], std::string(kAxis[a]) + " coordinates"));
     }
     out.reserve(out.size() + ext.points());
     for (std::uint32_t k = 0; k < d[2]; ++k)

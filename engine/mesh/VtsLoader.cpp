@@ -21,7 +21,7 @@ Result<void> curvilinear_points(VtkXmlFile& f, const XmlNode&, const XmlNode& pi
     PTVK_TRY(DataArrayInfo a, f.array_info(*arr));
     if (a.is_string) return f.err(*arr, "the Points DataArray has type String");
     if (a.ncomp != 3) return f.err(*arr, "the Points DataArray has " + std::to_string(a.ncomp) + " components, not 3");
-    PTVK_TRY(std::vector<double> xyz, f.read_doubles(a, ext.points() * 3, "Points"));
+    PTVK_TRY(std::vector<double> xyz, f.read_values<double>(a, ext.points() * 3, "Points"));
     out.reserve(out.size() + ext.points());
     for (std::size_t i = 0; i < ext.points(); ++i) out.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
     return success();

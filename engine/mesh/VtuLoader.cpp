@@ -50,7 +50,7 @@ Result<void> VtuParser::read_points(const XmlNode& piece, std::uint64_t np) {
     PTVK_TRY(DataArrayInfo a, f_.array_info(*arr));
     if (a.is_string) return f_.err(*arr, "the Points DataArray has type String");
     if (a.ncomp != 3) return f_.err(*arr, "the Points DataArray has " + std::to_string(a.ncomp) + " components, not 3");
-    PTVK_TRY(std::vector<double> xyz, f_.read_doubles(a, np * 3, "Points"));
+    PTVK_TRY(std::vector<double> xyz, f_.read_values<double>(a, np * 3, "Points"));
     auto& pos = ds_.mesh.positions;
     pos.reserve(pos.size() + np);
     for (std::size_t i = 0; i < np; ++i) pos.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
@@ -78,7 +78,7 @@ Result<void> VtuParser::read_cells(const XmlNode& cells, std::uint64_t np, std::
     if (oa.is_string || ca.is_string || ta.is_string) return f_.err(cells, "a <Cells> DataArray has type String");
     vtk::CellArrays cell_arrays;
     {
-        PTVK_TRY(std::vector<std::int64_t> ends, f_.read_ints(oa, nc, "offsets"));
+        PTVK_TRY(std::vector<std::int64_t> ends, f_.read_values<std::int64_t>(oa, nc, "offsets"));
         cell_arrays.offsets.resize(nc + 1);
         cell_arrays.offsets[0] = 0;
         for (std::size_t i = 0; i < nc; ++i) {
@@ -89,8 +89,8 @@ Result<void> VtuParser::read_cells(const XmlNode& cells, std::uint64_t np, std::
             cell_arrays.offsets[i + 1] = static_cast<std::uint64_t>(ends[i]);
         }
     }
-    PTVK_TRY(cell_arrays.connectivity, f_.read_ints(ca, cell_arrays.offsets.back(), "connectivity"));
-    PTVK_TRY(cell_arrays.types, f_.read_ints(ta, nc, "types"));
+    PTVK_TRY(cell_arrays.connectivity, f_.read_values<std::int64_t>(ca, cell_arrays.offsets.back(), "connectivity"));
+    PTVK_TRY(cell_arrays.types, f_.read_values<std::int64_t>(ta, nc, "types"));
     for (std::size_t c = 0; c < nc; ++c)
         if (auto r = vtk::check_cell_type(cell_arrays.types[c], c); !r) return f_.err(*types_n, r.error().message);
     PTVK_CHECK_OK(read_polyhedron_faces(cells, cell_arrays));
@@ -120,10 +120,10 @@ Result<void> VtuParser::read_polyhedron_faces(const XmlNode& cells, vtk::CellArr
     PTVK_TRY(DataArrayInfo fa, f_.array_info(*faces_n));
     PTVK_TRY(DataArrayInfo oa, f_.array_info(*offsets_n));
     if (fa.is_string || oa.is_string) return f_.err(cells, "the faces or faceoffsets DataArray has type String");
-    PTVK_TRY(std::vector<std::int64_t> offsets, f_.read_ints(oa, cell_arrays.cell_count(), "faceoffsets"));
+    PTVK_TRY(std::vector<std::int64_t> offsets, f_.read_values<std::int64_t>(oa, cell_arrays.cell_count(), "faceoffsets"));
     std::int64_t nfaces = 0;
     for (auto o : offsets) nfaces = std::max(nfaces, o);
-    PTVK_TRY(std::vector<std::int64_t> faces, f_.read_ints(fa, static_cast<std::uint64_t>(nfaces), "faces"));
+    PTVK_TRY(std::vector<std::int64_t> faces, f_.read_values<std::int64_t>(fa, static_cast<std::uint64_t>(nfaces), "faces"));
     if (auto r = vtk::attach_vtu_faces(cell_arrays, std::move(faces), offsets); !r)
         return f_.err(*offsets_n, r.error().message);
     return success();

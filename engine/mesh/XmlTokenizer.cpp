@@ -191,7 +191,7 @@ private:
             if (pos_ == before) return error("expected whitespace before an attribute of <" + std::string(nm) + ">");
             const std::string_view an = read_name();
             if (an.empty())
-                return error("unexpected character " + xml_quote(d_.substr(pos_, 1)) + " in <" + std::string(nm) + ">");
+                return error("unexpected character " + quote_token(d_.substr(pos_, 1)) + " in <" + std::string(nm) + ">");
             skip_space();
             if (pos_ >= d_.size() || d_[pos_] != '=')
                 return error("expected '=' after attribute '" + std::string(an) + "'");
@@ -254,12 +254,6 @@ private:
 }  // namespace
 
 bool is_xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-std::string xml_quote(std::string_view tok) {
-    std::string s(tok.substr(0, 40));
-    if (tok.size() > 40) s += "...";
-    return "'" + s + "'";
-}
 
 // Replaces the references in an attribute value (validated by the tokenizer).
 std::string decode_xml_references(std::string_view raw) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "core/Result.hpp"
+#include "core/Tokenizer.hpp"
 
 #include <cstddef>
 #include <limits>
@@ -72,9 +73,9 @@ std::optional<std::string> xml_attr(const XmlNode& n, std::string_view key);
 // Replaces the references in an attribute value that the tokenizer accepted.
 std::string decode_xml_references(std::string_view raw);
 
+// White space in the XML grammar (XML 1.0, section 2.3, production S):
+// space, tab, newline and carriage return. The numbers inside a DataArray
+// are split by the text formats' is_space (core/Tokenizer.hpp) instead.
 bool is_xml_space(char c);
-
-// `tok` quoted for an error message, cut to 40 characters.
-std::string xml_quote(std::string_view tok);
 
 }  // namespace ptvk

@@ -480,6 +480,22 @@ TEST(VtuLoader, DecompressionBombIsRefusedBeforeAllocating) {
     EXPECT_HAS(error_of(r), "more than zlib can produce");
 }
 
+// Numbers in an ascii DataArray are split by the text formats' white space
+// (core/Tokenizer.hpp: all six of the C locale, \v and \f too, as the
+// legacy reader and the ASCII mesh formats do), not only by the four
+// bytes of XML's S production.
+TEST(VtuLoader, AsciiArraysSplitOnEveryAsciiWhiteSpace) {
+    auto r = load_text(one_tet(points_ascii("0\v0\f0 1\t0\r\n0\n0 1 0 0 0 1")));
+    ASSERT_TRUE(r.ok()) << error_of(r);
+    ASSERT_EQ(r->vertex_count(), 4u);
+    EXPECT_EQ(r->positions[1], glm::dvec3(1, 0, 0));
+    EXPECT_EQ(r->positions[3], glm::dvec3(0, 0, 1));
+    // A value's line is counted from the newlines before it, whatever else
+    // separates the numbers.
+    auto bad = load_text(one_tet(points_ascii("0\v0\f0\n1 x 0 0 1 0 0 0 1")));
+    EXPECT_HAS(error_of(bad), "mem.vtu:6: expected a number for Points value 4, got 'x'");
+}
+
 TEST(VtuLoader, UnknownTypes) {
     auto t = load_text(one_tet("<DataArray type=\"Float16\" NumberOfComponents=\"3\" format=\"ascii\">0</DataArray>"));
     EXPECT_HAS(error_of(t), "mem.vtu:5: DataArray '' has unknown type 'Float16'");
