@@ -11,49 +11,24 @@
 // dims/type guess fails loudly instead of producing a sheared volume.
 // Voxels become points of a structured grid (split by opts.split); the point
 // scalar is named "value".
-#include "core/BinaryReader.hpp"
 #include "mesh/MeshLoader.hpp"
+#include "mesh/ValueType.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace ptvk {
 namespace {
 
-enum class Voxel { U8, I8, U16, I16, U32, I32, F32, F64 };
-
 struct VoxelType {
     const char* name;
-    Voxel type;
-    std::uint64_t size;
+    ValueType type;
 };
 
-constexpr VoxelType kTypes[] = {{"uint8", Voxel::U8, 1},   {"int8", Voxel::I8, 1},     {"uint16", Voxel::U16, 2},
-                                {"int16", Voxel::I16, 2},  {"uint32", Voxel::U32, 4},  {"int32", Voxel::I32, 4},
-                                {"float32", Voxel::F32, 4}, {"float64", Voxel::F64, 8}};
-
-template <class T>
-double load_le(const char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));
-    if constexpr (std::endian::native != std::endian::little) v = BinaryReader::byteswap_value(v);
-    return static_cast<double>(v);
-}
-
-double decode(Voxel t, const char* p) {
-    switch (t) {
-        case Voxel::U8: return load_le<std::uint8_t>(p);
-        case Voxel::I8: return load_le<std::int8_t>(p);
-        case Voxel::U16: return load_le<std::uint16_t>(p);
-        case Voxel::I16: return load_le<std::int16_t>(p);
-        case Voxel::U32: return load_le<std::uint32_t>(p);
-        case Voxel::I32: return load_le<std::int32_t>(p);
-        case Voxel::F32: return load_le<float>(p);
-        case Voxel::F64: return load_le<double>(p);
-    }
-    return 0.0;
-}
+constexpr VoxelType kTypes[] = {{"uint8", ValueType::UInt8},     {"int8", ValueType::Int8},
+                                {"uint16", ValueType::UInt16},   {"int16", ValueType::Int16},
+                                {"uint32", ValueType::UInt32},   {"int32", ValueType::Int32},
+                                {"float32", ValueType::Float32}, {"float64", ValueType::Float64}};
 
 }  // namespace
 
@@ -81,8 +56,9 @@ Result<TetMesh> parse_raw_volume(const std::string& name, std::string_view data,
         return Error::in_file(name, "raw volume of " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
                                         std::to_string(d[2]) + " voxels has more points than 32-bit tet indices can address");
     const std::uint64_t count = count_xy * d[2];
+    const std::uint64_t size_of_voxel = value_size(type->type);
     const std::uint64_t size = data.size();
-    const std::uint64_t need = count * type->size;  // < 2^35
+    const std::uint64_t need = count * size_of_voxel;  // < 2^35
     const std::uint64_t header = opts.raw_header_bytes;
     if (header > size || need != size - header) {
         std::string expected =
@@ -90,20 +66,19 @@ Result<TetMesh> parse_raw_volume(const std::string& name, std::string_view data,
         return Error::at_byte(name, std::min(size, header),
                               "size mismatch: expected " + expected + " bytes (" + std::to_string(header) +
                                   " header + " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
-                                  std::to_string(d[2]) + " " + type->name + " voxels of " + std::to_string(type->size) +
+                                  std::to_string(d[2]) + " " + type->name + " voxels of " + std::to_string(size_of_voxel) +
                                   " bytes), the file has " + std::to_string(size) + " bytes");
     }
     std::vector<double> values(static_cast<std::size_t>(count));
-    const char* p = data.data() + header;
+    decode_doubles(data.data() + header, values.size(), type->type, std::endian::little, values.data());
     for (std::uint64_t i = 0; i < count; ++i) {
-        const double v = decode(type->type, p + i * type->size);
+        const double v = values[static_cast<std::size_t>(i)];
         if (!std::isfinite(v)) {
             const std::uint64_t x = i % d[0], y = (i / d[0]) % d[1], z = i / count_xy;
-            return Error::at_byte(name, header + i * type->size,
+            return Error::at_byte(name, header + i * size_of_voxel,
                                   "voxel " + std::to_string(i) + " (x " + std::to_string(x) + ", y " + std::to_string(y) +
                                       ", z " + std::to_string(z) + ") is " + (std::isnan(v) ? "NaN" : "infinite"));
         }
-        values[static_cast<std::size_t>(i)] = v;
     }
     TetMesh mesh = volume_to_tets(d, opts.spacing, std::move(values), opts.split, "value");
     if (!opts.scalar.empty())
