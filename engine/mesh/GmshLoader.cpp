@@ -272,6 +272,84 @@ Result<void> parse_nodes(TextReader& r, GmshState& s) {
     return expect_end(r, "Nodes");
 }
 
+// A block of elements that are not volume cells: skipped.
+Result<void> skip_element_block(TextReader& r, std::uint64_t b, std::uint64_t n, std::int64_t dim,
+                                std::int64_t type, const ElementInfo& info) {
+    if (info.dim < 0) {
+        if (dim >= 3)
+            return r.error("element block " + std::to_string(b) + " has unsupported 3D element type " +
+                           std::to_string(type) +
+                           " (supported: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, 11 tet10, 12 hex27, 13 prism18, "
+                           "14 pyramid14, 17 hex20, 18 prism15, 19 pyramid13, and for corners only 29-31 "
+                           "tet20/35/56, 90-91 prism40/75, 92-93 hex64/125, 118-119 pyramid30/55)");
+        // A lower-dimensional type we do not know the size of: gmsh
+        // writes one element per line, so skip n lines.
+        (void)r.next_line();  // rest of the block header line
+        for (std::uint64_t i = 0; i < n; ++i)
+            if (!r.next_line()) return r.error("unexpected end of file in element block " + std::to_string(b));
+        return success();
+    }
+    // Boundary / physical-group elements: a tag and info.nodes node tags each.
+    const auto per = static_cast<std::uint64_t>(info.nodes) + 1;
+    for (std::uint64_t i = 0; i < n * per; ++i)
+        if (!r.next_token()) return r.error("unexpected end of file in element block " + std::to_string(b));
+    return success();
+}
+
+// The tets of one volume element of gmsh type `type` with node indices v.
+void append_element_tets(std::int64_t type, const ElementInfo& info, const std::uint32_t* v, HigherOrder higher_order,
+                         DerivedPoints& derived, std::vector<Tet>& tets) {
+    switch (type) {
+        case 4: tets.push_back({v[0], v[1], v[2], v[3]}); break;
+        case 5: split_hex(std::span<const std::uint32_t, 8>(v, 8), tets); break;
+        case 6: split_wedge(std::span<const std::uint32_t, 6>(v, 6), tets); break;
+        case 7: split_pyramid(std::span<const std::uint32_t, 5>(v, 5), tets); break;
+        default: {  // higher order: corners first, as in the linear cell
+            const HigherOrderType ho = higher_order_type(type);
+            QuadraticCell q;
+            q.shape = ho.shape;
+            q.node.fill(kMissingNode);
+            if (ho.to_vtk) {
+                for (int k = 0; k < info.nodes; ++k) q.node[static_cast<std::size_t>(k)] = v[ho.to_vtk[k]];
+                // hex20, prism15, pyramid13 fill a prefix of the slots
+                // (the rest is derived); their tables never read past it.
+            } else {
+                std::copy_n(v, corner_count(ho.shape), q.node.begin());
+            }
+            split_quadratic(q, ho.to_vtk ? higher_order : HigherOrder::Corners, derived, tets);
+            break;
+        }
+    }
+}
+
+// A block of n volume elements: "tag node1 node2 ..." each.
+Result<void> read_volume_block(TextReader& r, GmshState& s, std::uint64_t b, std::uint64_t n, std::int64_t type,
+                               const ElementInfo& info, HigherOrder higher_order) {
+    auto& tets = s.mesh.tets;
+    tets.reserve(tets.size() + static_cast<std::size_t>(n));
+    if (type > 7 && !higher_order_type(type).to_vtk && higher_order == HigherOrder::Subdivide)
+        return r.error("element block " + std::to_string(b) + " has element type " + std::to_string(type) +
+                       " of order 3 or more; mesh.higher_order \"subdivide\" handles second-order elements, "
+                       "use \"corners\" for this file");
+    for (std::uint64_t i = 0; i < n; ++i) {
+        PTVK_TRY(const std::uint64_t tag, read_uint(r, {"element block", b, "element tag", static_cast<std::int64_t>(i)}));
+        std::uint32_t v[125];
+        for (int k = 0; k < info.nodes; ++k) {
+            PTVK_TRY(const std::uint64_t nt, read_uint(r, {"element", tag, "node", k}));
+            v[k] = s.node_ids.find(nt);
+            if (v[k] == kNoIndex)
+                return r.error("element " + std::to_string(tag) + " node " + std::to_string(k) +
+                               " refers to unknown node tag " + std::to_string(nt));
+        }
+        if (!s.element_ids.insert(tag, static_cast<std::uint32_t>(s.first_tet.size())))
+            return r.error("element tag " + std::to_string(tag) + " appears twice");
+        s.first_tet.push_back(static_cast<std::uint32_t>(tets.size()));
+        append_element_tets(type, info, v, higher_order, s.derived, tets);
+        if (tets.size() >= kNoIndex) return r.error("too many tetrahedra for 32-bit indexing");
+    }
+    return success();
+}
+
 Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& opts) {
     if (!s.have_nodes) return r.error("$Elements before $Nodes");
     if (s.have_elements) return r.error("a second $Elements section (only one is supported)");
@@ -283,7 +361,6 @@ Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& 
     (void)min_tag;
     (void)max_tag;
     s.element_ids = IdMap(total);
-    auto& tets = s.mesh.tets;
     std::uint64_t done = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
         PTVK_TRY(const std::int64_t dim, read_int(r, {"element block", b, "entity dimension"}));
@@ -296,89 +373,36 @@ Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& 
                            " elements, more than the " + std::to_string(total) + " the $Elements header declares");
         done += n;
         const ElementInfo info = element_info(type);
-        if (info.dim < 0) {
-            if (dim >= 3)
-                return r.error("element block " + std::to_string(b) + " has unsupported 3D element type " +
-                               std::to_string(type) +
-                               " (supported: 4 tet4, 5 hex8, 6 prism6, 7 pyramid5, 11 tet10, 12 hex27, 13 prism18, "
-                               "14 pyramid14, 17 hex20, 18 prism15, 19 pyramid13, and for corners only 29-31 "
-                               "tet20/35/56, 90-91 prism40/75, 92-93 hex64/125, 118-119 pyramid30/55)");
-            // A lower-dimensional type we do not know the size of: gmsh
-            // writes one element per line, so skip n lines.
-            (void)r.next_line();  // rest of the block header line
-            for (std::uint64_t i = 0; i < n; ++i)
-                if (!r.next_line()) return r.error("unexpected end of file in element block " + std::to_string(b));
-            continue;
+        if (info.dim >= 0) {
+            const auto per = static_cast<std::uint64_t>(info.nodes) + 1;
+            if (n > r.remaining_bytes() / (2 * per))
+                return r.error("element block " + std::to_string(b) + " declares " + std::to_string(n) +
+                               " elements, more than the remaining " + std::to_string(r.remaining_bytes()) +
+                               " bytes can hold");
         }
-        const auto per = static_cast<std::uint64_t>(info.nodes) + 1;
-        if (n > r.remaining_bytes() / (2 * per))
-            return r.error("element block " + std::to_string(b) + " declares " + std::to_string(n) +
-                           " elements, more than the remaining " + std::to_string(r.remaining_bytes()) +
-                           " bytes can hold");
-        if (info.dim < 3) {
-            // Boundary / physical-group elements: not volume cells.
-            for (std::uint64_t i = 0; i < n * per; ++i)
-                if (!r.next_token()) return r.error("unexpected end of file in element block " + std::to_string(b));
-            continue;
-        }
-        tets.reserve(tets.size() + static_cast<std::size_t>(n));
-        const HigherOrderType ho = higher_order_type(type);
-        if (type > 7 && !ho.to_vtk && opts.higher_order == HigherOrder::Subdivide)
-            return r.error("element block " + std::to_string(b) + " has element type " + std::to_string(type) +
-                           " of order 3 or more; mesh.higher_order \"subdivide\" handles second-order elements, "
-                           "use \"corners\" for this file");
-        for (std::uint64_t i = 0; i < n; ++i) {
-            PTVK_TRY(const std::uint64_t tag, read_uint(r, {"element block", b, "element tag", static_cast<std::int64_t>(i)}));
-            std::uint32_t v[125];
-            for (int k = 0; k < info.nodes; ++k) {
-                PTVK_TRY(const std::uint64_t nt, read_uint(r, {"element", tag, "node", k}));
-                v[k] = s.node_ids.find(nt);
-                if (v[k] == kNoIndex)
-                    return r.error("element " + std::to_string(tag) + " node " + std::to_string(k) +
-                                   " refers to unknown node tag " + std::to_string(nt));
-            }
-            if (!s.element_ids.insert(tag, static_cast<std::uint32_t>(s.first_tet.size())))
-                return r.error("element tag " + std::to_string(tag) + " appears twice");
-            s.first_tet.push_back(static_cast<std::uint32_t>(tets.size()));
-            switch (type) {
-                case 4: tets.push_back({v[0], v[1], v[2], v[3]}); break;
-                case 5: split_hex(std::span<const std::uint32_t, 8>(v, 8), tets); break;
-                case 6: split_wedge(std::span<const std::uint32_t, 6>(v, 6), tets); break;
-                case 7: split_pyramid(std::span<const std::uint32_t, 5>(v, 5), tets); break;
-                default: {  // higher order: corners first, as in the linear cell
-                    QuadraticCell q;
-                    q.shape = ho.shape;
-                    q.node.fill(kMissingNode);
-                    if (ho.to_vtk) {
-                        for (int k = 0; k < info.nodes; ++k) q.node[static_cast<std::size_t>(k)] = v[ho.to_vtk[k]];
-                        // hex20, prism15, pyramid13 fill a prefix of the slots
-                        // (the rest is derived); their tables never read past it.
-                    } else {
-                        std::copy_n(v, corner_count(ho.shape), q.node.begin());
-                    }
-                    split_quadratic(q, ho.to_vtk ? opts.higher_order : HigherOrder::Corners, s.derived, tets);
-                    break;
-                }
-            }
-            if (tets.size() >= kNoIndex) return r.error("too many tetrahedra for 32-bit indexing");
-        }
+        if (info.dim < 3) PTVK_CHECK_OK(skip_element_block(r, b, n, dim, type, info));
+        else PTVK_CHECK_OK(read_volume_block(r, s, b, n, type, info, opts.higher_order));
     }
     if (done != total)
         return r.error("the $Elements header declares " + std::to_string(total) + " elements, but its blocks hold " +
                        std::to_string(done));
-    s.first_tet.push_back(static_cast<std::uint32_t>(tets.size()));
+    s.first_tet.push_back(static_cast<std::uint32_t>(s.mesh.tets.size()));
     s.have_elements = true;
     return expect_end(r, "Elements");
 }
 
-// $NodeData / $ElementData. Returns after $End<section>.
-Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
-    const std::string_view section = per_node ? "NodeData" : "ElementData";
-    if (per_node && !s.have_nodes) return r.error("$NodeData before $Nodes");
-    if (!per_node && !s.have_elements) return r.error("$ElementData before $Elements");
-
-    PTVK_TRY(const std::uint64_t nstrings, read_count(r, "the string tag count", 2));
+// The header of a $NodeData / $ElementData section (gmsh manual, "MSH file
+// format"): string tags (the first is the field name), real tags, integer
+// tags (time step, component count, entity count).
+struct DataHeader {
     std::string name;
+    std::int64_t components = 0;
+    std::int64_t entities = 0;
+};
+
+Result<DataHeader> read_data_header(TextReader& r, std::string_view section) {
+    DataHeader h;
+    PTVK_TRY(const std::uint64_t nstrings, read_count(r, "the string tag count", 2));
     for (std::uint64_t i = 0; i < nstrings; ++i) {
         // Each string tag is a whole (usually quoted) line.
         if (r.at_end()) return r.error("unexpected end of file, expected a string tag");
@@ -387,7 +411,7 @@ Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
             const auto close = line.find('"', 1);
             line = line.substr(1, close == std::string_view::npos ? std::string_view::npos : close - 1);
         }
-        if (i == 0) name = std::string(trim(line));
+        if (i == 0) h.name = std::string(trim(line));
     }
     PTVK_TRY(const std::uint64_t nreals, read_count(r, "the real tag count", 2));
     for (std::uint64_t i = 0; i < nreals; ++i) {
@@ -403,58 +427,66 @@ Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
     if (nints < 3)
         return r.error("$" + std::string(section) + " has " + std::to_string(nints) +
                        " integer tags; at least 3 are needed (time step, component count, entity count)");
+    h.components = ints[1];
+    h.entities = ints[2];
+    return h;
+}
+
+// The field named `name` (created, and charged to the file's budget, if
+// new): its values and, per tet, which of them a section set.
+struct FieldSlot {
+    std::vector<double>* values = nullptr;
+    std::vector<std::uint8_t>* covered = nullptr;  // element data only
+};
+
+Result<FieldSlot> field_slot(TextReader& r, GmshState& s, const std::string& name, bool per_node) {
+    const std::size_t n = per_node ? s.mesh.vertex_count() : s.mesh.tet_count();
+    if (per_node) {
+        for (auto& f : s.node_fields)
+            if (f.name == name) return FieldSlot{&f.values, nullptr};
+    } else {
+        for (auto& f : s.tet_fields)
+            if (f.name == name) return FieldSlot{&f.values, &f.covered};
+    }
+    if (n > s.field_value_budget)
+        return r.error("too many distinct data fields for the size of the file (field '" + name + "')");
+    s.field_value_budget -= n;
+    if (per_node) {
+        s.node_fields.push_back({name, std::vector<double>(n, 0.0)});
+        return FieldSlot{&s.node_fields.back().values, nullptr};
+    }
+    s.tet_fields.push_back({name, std::vector<double>(n, 0.0), std::vector<std::uint8_t>(n, 0)});
+    return FieldSlot{&s.tet_fields.back().values, &s.tet_fields.back().covered};
+}
+
+// $NodeData / $ElementData. Returns after $End<section>.
+Result<void> parse_data(TextReader& r, GmshState& s, bool per_node) {
+    const std::string_view section = per_node ? "NodeData" : "ElementData";
+    if (per_node && !s.have_nodes) return r.error("$NodeData before $Nodes");
+    if (!per_node && !s.have_elements) return r.error("$ElementData before $Elements");
+    PTVK_TRY(DataHeader h, read_data_header(r, section));
     // Vectors and tensors cannot be rendered as one scalar: skip them.
-    if (ints[1] != 1) return skip_section(r, section);
-    if (ints[2] < 0) return r.error("negative entity count " + std::to_string(ints[2]));
-    const auto count = static_cast<std::uint64_t>(ints[2]);
+    if (h.components != 1) return skip_section(r, section);
+    if (h.entities < 0) return r.error("negative entity count " + std::to_string(h.entities));
+    const auto count = static_cast<std::uint64_t>(h.entities);
     if (count > r.remaining_bytes() / 4)
         return r.error("$" + std::string(section) + " declares " + std::to_string(count) +
                        " values, more than the remaining " + std::to_string(r.remaining_bytes()) + " bytes can hold");
-    if (name.empty()) name = per_node ? "node_data" : "element_data";
-
-    const std::size_t nv = s.mesh.vertex_count(), nt = s.mesh.tet_count();
-    auto charge = [&](std::size_t values) -> Result<void> {
-        if (values > s.field_value_budget)
-            return r.error("too many distinct data fields for the size of the file (field '" + name + "')");
-        s.field_value_budget -= values;
-        return success();
-    };
-    std::vector<double>* values = nullptr;
-    std::vector<std::uint8_t>* covered = nullptr;
-    if (per_node) {
-        for (auto& f : s.node_fields)
-            if (f.name == name) values = &f.values;
-        if (!values) {
-            PTVK_CHECK_OK(charge(nv));
-            s.node_fields.push_back({name, std::vector<double>(nv, 0.0)});
-            values = &s.node_fields.back().values;
-        }
-    } else {
-        for (auto& f : s.tet_fields)
-            if (f.name == name) {
-                values = &f.values;
-                covered = &f.covered;
-            }
-        if (!values) {
-            PTVK_CHECK_OK(charge(nt));
-            s.tet_fields.push_back({name, std::vector<double>(nt, 0.0), std::vector<std::uint8_t>(nt, 0)});
-            values = &s.tet_fields.back().values;
-            covered = &s.tet_fields.back().covered;
-        }
-    }
+    if (h.name.empty()) h.name = per_node ? "node_data" : "element_data";
+    PTVK_TRY(const FieldSlot f, field_slot(r, s, h.name, per_node));
     for (std::uint64_t i = 0; i < count; ++i) {
         PTVK_TRY(const std::uint64_t tag, read_uint(r, {per_node ? "node data row" : "element data row", i, "tag"}));
         PTVK_TRY(const double value, read_real(r, {per_node ? "node" : "element", tag, "data value"}, false));
         if (per_node) {
             const std::uint32_t index = s.node_ids.find(tag);
             if (index == kNoIndex) return r.error("node data for unknown node tag " + std::to_string(tag));
-            (*values)[index] = value;
+            (*f.values)[index] = value;
         } else {
             const std::uint32_t e = s.element_ids.find(tag);
             if (e == kNoIndex) continue;  // a boundary element (or not a volume cell)
             for (std::uint32_t t = s.first_tet[e]; t < s.first_tet[e + 1]; ++t) {
-                (*values)[t] = value;
-                (*covered)[t] = 1;
+                (*f.values)[t] = value;
+                (*f.covered)[t] = 1;
             }
         }
     }
