@@ -177,10 +177,25 @@ Result<TetMesh> LegacyParser::build_unstructured() {
     return mesh;
 }
 
-// POINT_DATA and CELL_DATA against a grid of npoints / ncells, and the grid
-// having 3D cells at all.
-Result<void> LegacyParser::check_grid_counts(std::uint64_t npoints, std::uint64_t ncells) {
+namespace {
+
+// The cells of a grid with d points along each axis (an axis of one point
+// adds no layer of cells).
+std::uint64_t grid_cell_count(const std::array<std::uint32_t, 3>& d) {
+    std::uint64_t ncells = 1;
+    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
+    return ncells;
+}
+
+}  // namespace
+
+// POINT_DATA and CELL_DATA against the grid DIMENSIONS give (POINTS, where
+// the dataset has them, was checked against DIMENSIONS when read), and the
+// grid having 3D cells at all.
+Result<void> LegacyParser::check_grid_counts() {
     const auto d = *dims_;
+    const std::uint64_t npoints = std::uint64_t(d[0]) * d[1] * d[2];
+    const std::uint64_t ncells = grid_cell_count(d);
     if (have_point_data_ && point_data_n_ != npoints)
         return s_.error_at(point_data_mark_, "POINT_DATA declares " + std::to_string(point_data_n_) +
                                                  " values, but DIMENSIONS give " + std::to_string(npoints) + " points");
@@ -193,29 +208,28 @@ Result<void> LegacyParser::check_grid_counts(std::uint64_t npoints, std::uint64_
     return success();
 }
 
-// A grid's points (i fastest) split like every structured volume; split_structured
-// emits the same number of tets for each cell, in VTK's cell order (x fastest).
+// The point and cell arrays on a split grid: split_structured emits the
+// same number of tets for each cell, in VTK's cell order (x fastest).
+Result<void> LegacyParser::attach_grid_fields(TetMesh& mesh) {
+    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
+    std::vector<std::uint64_t> first(have_cell_data_ ? grid_cell_count(*dims_) : 0);
+    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
+    return attach_fields(mesh, first);
+}
+
+// A grid's points (i fastest) split like every structured volume.
 Result<TetMesh> LegacyParser::grid_mesh(std::vector<glm::dvec3> positions) {
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
     TetMesh mesh;
     mesh.positions = std::move(positions);
-    split_structured(d, opts_.split, nullptr, mesh.tets);
-    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
-    std::vector<std::uint64_t> first(have_cell_data_ ? ncells : 0);
-    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
-    PTVK_CHECK_OK(attach_fields(mesh, first));
+    split_structured(*dims_, opts_.split, nullptr, mesh.tets);
+    PTVK_CHECK_OK(attach_grid_fields(mesh));
     return mesh;
 }
 
 Result<TetMesh> LegacyParser::build_structured_grid() {
     if (!dims_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no DIMENSIONS");
     if (!points_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no POINTS section");
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    PTVK_CHECK_OK(check_grid_counts(points_->size(), ncells));
+    PTVK_CHECK_OK(check_grid_counts());
     return grid_mesh(std::move(*points_));
 }
 
@@ -225,14 +239,12 @@ Result<TetMesh> LegacyParser::build_rectilinear_grid() {
         if (!coords_[static_cast<std::size_t>(a)])
             return Error::in_file(s_.name(), "RECTILINEAR_GRID has no " + std::string(1, static_cast<char>('X' + a)) +
                                                  "_COORDINATES");
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    PTVK_CHECK_OK(check_grid_counts(std::uint64_t(d[0]) * d[1] * d[2], ncells));
+    PTVK_CHECK_OK(check_grid_counts());
     // Each axis is backed by file bytes, but their product is not: without
     // an array of the grid's size in the file, the grid would be as large as
     // three short axes claim.
     if (!grid_backed_) return Error::in_file(s_.name(), "RECTILINEAR_GRID has no point or cell data to render");
+    const auto d = *dims_;
     const auto &x = *coords_[0], &y = *coords_[1], &z = *coords_[2];
     std::vector<glm::dvec3> p;
     p.reserve(std::size_t(d[0]) * d[1] * d[2]);
@@ -244,31 +256,14 @@ Result<TetMesh> LegacyParser::build_rectilinear_grid() {
 
 Result<TetMesh> LegacyParser::build_structured_points() {
     if (!dims_) return Error::in_file(s_.name(), "STRUCTURED_POINTS has no DIMENSIONS");
-    const auto d = *dims_;
-    const std::uint64_t npoints = std::uint64_t(d[0]) * d[1] * d[2];
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    if (have_point_data_ && point_data_n_ != npoints)
-        return s_.error_at(point_data_mark_, "POINT_DATA declares " + std::to_string(point_data_n_) +
-                                                 " values, but DIMENSIONS give " + std::to_string(npoints) + " points");
-    if (have_cell_data_ && cell_data_n_ != ncells)
-        return s_.error_at(cell_data_mark_, "CELL_DATA declares " + std::to_string(cell_data_n_) +
-                                                " values, but DIMENSIONS give " + std::to_string(ncells) + " cells");
-    if (d[0] < 2 || d[1] < 2 || d[2] < 2)
-        return s_.error_at(dims_mark_, "DIMENSIONS " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " +
-                                           std::to_string(d[2]) + " have no 3D cells, so there are zero tetrahedra");
+    PTVK_CHECK_OK(check_grid_counts());
     // The grid itself is only a header; without an array of its size in the
     // file, its size would be whatever the header claims.
     if (!grid_backed_) return Error::in_file(s_.name(), "STRUCTURED_POINTS has no point or cell data to render");
-    TetMesh mesh = volume_to_tets(d, spacing_, {}, opts_.split, "");
+    TetMesh mesh = volume_to_tets(*dims_, spacing_, {}, opts_.split, "");
     mesh.scalars.clear();
     for (auto& p : mesh.positions) p += glm::dvec3(origin_[0], origin_[1], origin_[2]);
-    // split_structured emits the same number of tets for each cell, in
-    // VTK's cell order (x fastest).
-    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
-    std::vector<std::uint64_t> first(have_cell_data_ ? ncells : 0);
-    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
-    PTVK_CHECK_OK(attach_fields(mesh, first));
+    PTVK_CHECK_OK(attach_grid_fields(mesh));
     return mesh;
 }
 

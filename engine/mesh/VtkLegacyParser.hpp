@@ -61,7 +61,8 @@ private:
     Result<TetMesh> build_structured_grid();
     Result<TetMesh> build_rectilinear_grid();
     Result<TetMesh> grid_mesh(std::vector<glm::dvec3> positions);
-    Result<void> check_grid_counts(std::uint64_t npoints, std::uint64_t ncells);
+    Result<void> check_grid_counts();
+    Result<void> attach_grid_fields(TetMesh& mesh);
 
     Result<TetMesh> build_unstructured();
     Result<TetMesh> build_structured_points();
