@@ -2,11 +2,14 @@
 //
 // Structured grids use the alternating-parity 5-tet split or the 6-tet
 // (Freudenthal) split: a fixed 5-tet pattern that does not alternate with
-// cell parity makes neighbouring cells disagree on face diagonals
-// (non-conforming; see shared/notes/algorithm.md). Unstructured hexahedra,
-// wedges and pyramids choose every quadrilateral face diagonal through the
-// face's smallest global vertex id, so two cells sharing a face always pick
-// the same diagonal (Dompierre et al. 1999).
+// cell parity makes neighbouring cells disagree on face diagonals: the
+// 5-tet split cuts every face along the diagonal that joins its corners of
+// one local parity, and one cell over the same pattern, merely translated,
+// cuts the shared face along the other diagonal, so the tets would not
+// meet face to face. Unstructured hexahedra, wedges and pyramids choose
+// every quadrilateral face diagonal through the face's smallest global
+// vertex id, so two cells sharing a face always pick the same diagonal
+// (Dompierre et al. 1999).
 #pragma once
 
 #include "mesh/TetMesh.hpp"
