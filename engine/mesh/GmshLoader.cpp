@@ -219,15 +219,30 @@ Result<void> parse_entities(TextReader& r) {
     return expect_end(r, "Entities");
 }
 
-Result<void> parse_nodes(TextReader& r, GmshState& s) {
-    if (s.have_nodes) return r.error("a second $Nodes section (only one is supported)");
-    PTVK_TRY(const std::uint64_t blocks, read_count(r, "the $Nodes block count", 8));
-    // A node takes a tag and three coordinates: at least 8 bytes.
-    PTVK_TRY(const std::uint64_t total, read_count(r, "the $Nodes node count", 8));
-    PTVK_TRY(const std::uint64_t min_tag, r.next_uint("the minimum node tag"));
-    PTVK_TRY(const std::uint64_t max_tag, r.next_uint("the maximum node tag"));
+struct BlockHeader {
+    std::uint64_t blocks = 0;
+    std::uint64_t total = 0;  // items in all blocks
+};
+
+// "numEntityBlocks numItems minTag maxTag", the first line of $Nodes and
+// $Elements; an item takes at least `item_bytes` of the file.
+Result<BlockHeader> read_block_header(TextReader& r, const std::string& section, const std::string& item,
+                                      std::uint64_t item_bytes) {
+    BlockHeader h;
+    PTVK_TRY(h.blocks, read_count(r, ("the $" + section + " block count").c_str(), 8));
+    PTVK_TRY(h.total, read_count(r, ("the $" + section + " " + item + " count").c_str(), item_bytes));
+    PTVK_TRY(const std::uint64_t min_tag, r.next_uint("the minimum " + item + " tag"));
+    PTVK_TRY(const std::uint64_t max_tag, r.next_uint("the maximum " + item + " tag"));
     (void)min_tag;
     (void)max_tag;
+    return h;
+}
+
+Result<void> parse_nodes(TextReader& r, GmshState& s) {
+    if (s.have_nodes) return r.error("a second $Nodes section (only one is supported)");
+    // A node takes a tag and three coordinates: at least 8 bytes.
+    PTVK_TRY(const BlockHeader header, read_block_header(r, "Nodes", "node", 8));
+    const std::uint64_t blocks = header.blocks, total = header.total;
     if (total >= kNoIndex) return r.error("too many nodes (" + std::to_string(total) + ") for 32-bit indices");
     s.node_ids = IdMap(total);
     auto& pos = s.mesh.positions;
@@ -353,13 +368,9 @@ Result<void> read_volume_block(TextReader& r, GmshState& s, std::uint64_t b, std
 Result<void> parse_elements(TextReader& r, GmshState& s, const MeshLoadOptions& opts) {
     if (!s.have_nodes) return r.error("$Elements before $Nodes");
     if (s.have_elements) return r.error("a second $Elements section (only one is supported)");
-    PTVK_TRY(const std::uint64_t blocks, read_count(r, "the $Elements block count", 8));
     // An element takes a tag and at least one node tag: 4 bytes.
-    PTVK_TRY(const std::uint64_t total, read_count(r, "the $Elements element count", 4));
-    PTVK_TRY(const std::uint64_t min_tag, r.next_uint("the minimum element tag"));
-    PTVK_TRY(const std::uint64_t max_tag, r.next_uint("the maximum element tag"));
-    (void)min_tag;
-    (void)max_tag;
+    PTVK_TRY(const BlockHeader header, read_block_header(r, "Elements", "element", 4));
+    const std::uint64_t blocks = header.blocks, total = header.total;
     s.element_ids = IdMap(total);
     std::uint64_t done = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
