@@ -50,8 +50,7 @@ Result<void> image_points(VtkXmlFile& f, const XmlNode& grid, const XmlNode& pie
 }  // namespace
 
 Result<VtkXmlDataset> read_vti_dataset(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    PTVK_TRY(VtkXmlFile file, VtkXmlFile::parse(name, data, {"ImageData"}));
-    return read_structured(file, "ImageData", opts, image_points);
+    return read_structured(name, data, "ImageData", opts, image_points);
 }
 
 Result<TetMesh> parse_vti(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {

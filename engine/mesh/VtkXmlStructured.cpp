@@ -195,8 +195,9 @@ Result<VtkXmlDataset> StructuredReader::read(std::string_view grid_tag) {
 
 }  // namespace
 
-Result<VtkXmlDataset> read_structured(VtkXmlFile& f, std::string_view grid_tag, const MeshLoadOptions& opts,
-                                      const StructuredGeometry& geometry) {
+Result<VtkXmlDataset> read_structured(const std::string& name, std::string_view data, std::string_view grid_tag,
+                                      const MeshLoadOptions& opts, const StructuredGeometry& geometry) {
+    PTVK_TRY(VtkXmlFile f, VtkXmlFile::parse(name, data, {grid_tag}));
     StructuredReader r(f, opts, geometry);
     return r.read(grid_tag);
 }

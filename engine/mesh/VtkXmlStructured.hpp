@@ -45,8 +45,9 @@ Result<std::vector<double>> read_real_list(const VtkXmlFile& f, const XmlNode& n
 using StructuredGeometry = std::function<Result<void>(VtkXmlFile& f, const XmlNode& grid, const XmlNode& piece,
                                                       const Extent& ext, std::vector<glm::dvec3>& out)>;
 
-// Reads the grid element `grid_tag` of `f` and every piece.
-Result<VtkXmlDataset> read_structured(VtkXmlFile& f, std::string_view grid_tag, const MeshLoadOptions& opts,
-                                      const StructuredGeometry& geometry);
+// Parses `data` as a VTK XML file of type `grid_tag` (StructuredGrid,
+// RectilinearGrid, ImageData) and reads its grid element and every piece.
+Result<VtkXmlDataset> read_structured(const std::string& name, std::string_view data, std::string_view grid_tag,
+                                      const MeshLoadOptions& opts, const StructuredGeometry& geometry);
 
 }  // namespace ptvk

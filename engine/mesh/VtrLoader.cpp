@@ -42,8 +42,7 @@ Result<void> rectilinear_points(VtkXmlFile& f, const XmlNode&, const XmlNode& pi
 }  // namespace
 
 Result<VtkXmlDataset> read_vtr_dataset(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    PTVK_TRY(VtkXmlFile file, VtkXmlFile::parse(name, data, {"RectilinearGrid"}));
-    return read_structured(file, "RectilinearGrid", opts, rectilinear_points);
+    return read_structured(name, data, "RectilinearGrid", opts, rectilinear_points);
 }
 
 Result<TetMesh> parse_vtr(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {

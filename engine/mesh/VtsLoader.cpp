@@ -30,8 +30,7 @@ Result<void> curvilinear_points(VtkXmlFile& f, const XmlNode&, const XmlNode& pi
 }  // namespace
 
 Result<VtkXmlDataset> read_vts_dataset(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    PTVK_TRY(VtkXmlFile file, VtkXmlFile::parse(name, data, {"StructuredGrid"}));
-    return read_structured(file, "StructuredGrid", opts, curvilinear_points);
+    return read_structured(name, data, "StructuredGrid", opts, curvilinear_points);
 }
 
 Result<TetMesh> parse_vts(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
