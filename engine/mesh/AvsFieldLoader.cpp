@@ -28,14 +28,9 @@
 namespace ptvk {
 namespace {
 
-struct AvsTypeInfo {
-    const char* name;
-    ValueType type;
-};
-
 // byte is unsigned; short, integer, float and double are 2, 4, 4 and 8
 // bytes (AVS 5, "data" key).
-constexpr AvsTypeInfo kTypes[] = {{"byte", ValueType::UInt8},       {"short", ValueType::Int16},
+constexpr ValueTypeName kTypes[] = {{"byte", ValueType::UInt8},       {"short", ValueType::Int16},
                                   {"integer", ValueType::Int32},    {"float", ValueType::Float32},
                                   {"double", ValueType::Float64},   {"xdr_short", ValueType::Int16},
                                   {"xdr_integer", ValueType::Int32}, {"xdr_float", ValueType::Float32},
@@ -62,7 +57,7 @@ struct IntKey {
 // What the header says, each key with the line that set it.
 struct AvsHeader {
     IntKey ndim, dims[3], nspace, veclen;
-    const AvsTypeInfo* type = nullptr;
+    const ValueTypeName* type = nullptr;
     std::size_t field_line = 0;
     std::optional<std::array<double, 3>> min_ext, max_ext;
     std::size_t ext_line = 0;
@@ -127,14 +122,10 @@ private:
         e = v;
         return success();
     }
-    Result<void> data_type(const AvsTypeInfo*& type) const {
-        type = nullptr;
-        std::string names;
-        for (const auto& t : kTypes) {
-            if (iequals(value_, t.name)) type = &t;
-            names += std::string(names.empty() ? "" : ", ") + t.name;
-        }
-        if (!type) return error("unknown data type '" + std::string(value_) + "' (expected " + names + ")");
+    Result<void> data_type(const ValueTypeName*& type) const {
+        type = find_value_type(kTypes, value_, true);
+        if (!type)
+            return error("unknown data type '" + std::string(value_) + "' (expected " + value_type_names(kTypes) + ")");
         return success();
     }
 

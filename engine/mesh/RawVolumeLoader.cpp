@@ -20,12 +20,7 @@
 namespace ptvk {
 namespace {
 
-struct VoxelType {
-    const char* name;
-    ValueType type;
-};
-
-constexpr VoxelType kTypes[] = {{"uint8", ValueType::UInt8},     {"int8", ValueType::Int8},
+constexpr ValueTypeName kTypes[] = {{"uint8", ValueType::UInt8},     {"int8", ValueType::Int8},
                                 {"uint16", ValueType::UInt16},   {"int16", ValueType::Int16},
                                 {"uint32", ValueType::UInt32},   {"int32", ValueType::Int32},
                                 {"float32", ValueType::Float32}, {"float64", ValueType::Float64}};
@@ -33,13 +28,10 @@ constexpr VoxelType kTypes[] = {{"uint8", ValueType::UInt8},     {"int8", ValueT
 }  // namespace
 
 Result<TetMesh> parse_raw_volume(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    const VoxelType* type = nullptr;
-    std::string names;
-    for (const auto& t : kTypes) {
-        if (opts.raw_type == t.name) type = &t;
-        names += std::string(names.empty() ? "" : ", ") + t.name;
-    }
-    if (!type) return Error::in_file(name, "unknown raw voxel type '" + opts.raw_type + "' (expected one of " + names + ")");
+    const ValueTypeName* type = find_value_type(kTypes, opts.raw_type, false);
+    if (!type)
+        return Error::in_file(name, "unknown raw voxel type '" + opts.raw_type + "' (expected one of " +
+                                        value_type_names(kTypes) + ")");
     const auto& d = opts.raw_dims;
     if (d[0] == 0 || d[1] == 0 || d[2] == 0)
         return Error::in_file(name, "raw volume dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +

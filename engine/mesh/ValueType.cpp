@@ -1,6 +1,7 @@
 #include "mesh/ValueType.hpp"
 
 #include "core/BinaryReader.hpp"
+#include "core/TextReader.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -85,6 +86,18 @@ std::optional<ValueType> parse_xml_value_type(std::string_view name) {
     for (ValueType t : all)
         if (name == value_type_name(t)) return t;
     return std::nullopt;
+}
+
+const ValueTypeName* find_value_type(std::span<const ValueTypeName> table, std::string_view name, bool ignore_case) {
+    for (const auto& e : table)
+        if (ignore_case ? iequals(name, e.name) : name == e.name) return &e;
+    return nullptr;
+}
+
+std::string value_type_names(std::span<const ValueTypeName> table) {
+    std::string names;
+    for (const auto& e : table) names += std::string(names.empty() ? "" : ", ") + e.name;
+    return names;
 }
 
 void decode_doubles(const char* bytes, std::size_t count, ValueType t, std::endian order, double* out) {

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 
 namespace ptvk {
@@ -20,6 +22,17 @@ std::size_t value_size(ValueType t);
 std::string_view value_type_name(ValueType t);
 // The names .vtu files use: Int8 ... Float64 (VTK's vtkXMLDataElement).
 std::optional<ValueType> parse_xml_value_type(std::string_view name);
+
+// A format's name for a value type ("float", "xdr_short", "uint16").
+struct ValueTypeName {
+    const char* name;
+    ValueType type;
+};
+// The entry of `table` called `name` (ASCII case ignored when
+// `ignore_case`), or nullptr.
+const ValueTypeName* find_value_type(std::span<const ValueTypeName> table, std::string_view name, bool ignore_case);
+// The names of `table`, comma-separated, for the message about an unknown one.
+std::string value_type_names(std::span<const ValueTypeName> table);
 
 // Converts `count` packed values of type `t` in byte order `order`.
 void decode_doubles(const char* bytes, std::size_t count, ValueType t, std::endian order, double* out);

@@ -5,14 +5,10 @@
 namespace ptvk::legacy_vtk {
 
 std::optional<LegacyType> parse_legacy_type(std::string_view s) {
-    struct Entry {
-        const char* name;
-        ValueType type;
-    };
     // vtkIdType is written as 32-bit int (vtkDataWriter converts ids for
     // compatibility); "long" is taken as 8 bytes, sizeof(long) on the LP64
     // systems that write nearly every such file.
-    static constexpr Entry table[] = {
+    static constexpr ValueTypeName table[] = {
         {"unsigned_char", ValueType::UInt8},   {"char", ValueType::Int8},
         {"signed_char", ValueType::Int8},      {"unsigned_short", ValueType::UInt16},
         {"short", ValueType::Int16},           {"unsigned_int", ValueType::UInt32},
@@ -26,8 +22,7 @@ std::optional<LegacyType> parse_legacy_type(std::string_view s) {
         {"vtktypeint64", ValueType::Int64},    {"vtktypeuint64", ValueType::UInt64},
         {"vtktypefloat32", ValueType::Float32}, {"vtktypefloat64", ValueType::Float64},
     };
-    for (const auto& e : table)
-        if (iequals(s, e.name)) return LegacyType{e.type, false, false};
+    if (const ValueTypeName* e = find_value_type(table, s, true)) return LegacyType{e->type, false, false};
     if (iequals(s, "bit")) return LegacyType{ValueType::UInt8, true, false};
     if (iequals(s, "string") || iequals(s, "utf8_string")) return LegacyType{ValueType::UInt8, false, true};
     return std::nullopt;
