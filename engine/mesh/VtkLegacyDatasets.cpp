@@ -79,61 +79,69 @@ Result<void> LegacyParser::read_cells() {
         std::string_view rest = s_.data().substr(s_.pos());
         v51 = rest.size() >= 8 && iequals(rest.substr(0, 7), "OFFSETS") && is_space(rest[7]);
     }
-    if (v51) {
-        if (binary_) s_.skip_line();
-        (void)s_.token();  // OFFSETS
-        if (a == 0) return s_.error("CELLS declares 0 offsets; the 5.1 layout needs at least one (0)");
-        PTVK_TRY(LegacyType ot, read_type());
-        PTVK_TRY(std::vector<std::int64_t> off, read_ints(a, ot, "OFFSETS"));
-        auto kw = s_.token();
-        if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote_token(kw));
-        PTVK_TRY(LegacyType ct, read_type());
-        PTVK_TRY(std::vector<std::int64_t> conn, read_ints(b, ct, "CONNECTIVITY"));
-        cells_.offsets.resize(a);
-        for (std::size_t i = 0; i < a; ++i) {
-            if (off[i] < 0 || (i > 0 && off[i] < off[i - 1]) || static_cast<std::uint64_t>(off[i]) > b)
-                return s_.error_at(cells_mark_, "OFFSETS value " + std::to_string(i) + " (" + std::to_string(off[i]) +
-                                                    ") is negative, decreasing or past the " + std::to_string(b) +
-                                                    " connectivity ids");
-            cells_.offsets[i] = static_cast<std::uint64_t>(off[i]);
-        }
-        if (cells_.offsets[0] != 0) return s_.error_at(cells_mark_, "the first OFFSETS value must be 0");
-        if (cells_.offsets.back() != b)
-            return s_.error_at(cells_mark_, "the last OFFSETS value is " + std::to_string(cells_.offsets.back()) +
-                                                ", but CONNECTIVITY has " + std::to_string(b) + " ids");
-        cells_.connectivity = std::move(conn);
-        cells_n_ = a - 1;
-    } else {
-        // Legacy layout: per cell "npts id0 id1 ...", `b` integers in all.
-        if (a > b) return s_.error_at(cells_mark_, "CELLS declares " + std::to_string(a) + " cells in only " +
-                                                       std::to_string(b) + " integers");
-        PTVK_TRY(std::vector<std::int64_t> raw, read_ints(b, LegacyType{ValueType::Int32}, "CELLS"));
-        cells_.offsets.clear();
-        cells_.offsets.reserve(a + 1);
-        cells_.offsets.push_back(0);
-        cells_.connectivity.clear();
-        cells_.connectivity.reserve(b - a);
-        std::size_t p = 0;
-        for (std::size_t c = 0; c < a; ++c) {
-            if (p >= raw.size())
-                return s_.error_at(cells_mark_, "CELLS size " + std::to_string(b) + " ends before cell " +
-                                                    std::to_string(c) + " of " + std::to_string(a));
-            const std::int64_t npts = raw[p++];
-            if (npts < 0 || static_cast<std::uint64_t>(npts) > raw.size() - p)
-                return s_.error_at(cells_mark_, "cell " + std::to_string(c) + " declares " + std::to_string(npts) +
-                                                    " points, but only " + std::to_string(raw.size() - p) +
-                                                    " integers of the CELLS size remain");
-            cells_.connectivity.insert(cells_.connectivity.end(), raw.begin() + static_cast<std::ptrdiff_t>(p),
-                                       raw.begin() + static_cast<std::ptrdiff_t>(p + static_cast<std::size_t>(npts)));
-            p += static_cast<std::size_t>(npts);
-            cells_.offsets.push_back(cells_.connectivity.size());
-        }
-        if (p != raw.size())
-            return s_.error_at(cells_mark_, "CELLS size is " + std::to_string(b) + ", but its " + std::to_string(a) +
-                                                " cells use " + std::to_string(p) + " integers");
-        cells_n_ = a;
-    }
+    PTVK_CHECK_OK(v51 ? read_cells_v51(a, b) : read_cells_legacy(a, b));
     have_cells_ = true;
+    return success();
+}
+
+// "OFFSETS type" with `noffsets` values, then "CONNECTIVITY type" with `nconn`.
+Result<void> LegacyParser::read_cells_v51(std::uint64_t noffsets, std::uint64_t nconn) {
+    if (binary_) s_.skip_line();
+    (void)s_.token();  // OFFSETS
+    if (noffsets == 0) return s_.error("CELLS declares 0 offsets; the 5.1 layout needs at least one (0)");
+    PTVK_TRY(LegacyType ot, read_type());
+    PTVK_TRY(std::vector<std::int64_t> off, read_ints(noffsets, ot, "OFFSETS"));
+    auto kw = s_.token();
+    if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote_token(kw));
+    PTVK_TRY(LegacyType ct, read_type());
+    PTVK_TRY(std::vector<std::int64_t> conn, read_ints(nconn, ct, "CONNECTIVITY"));
+    cells_.offsets.resize(noffsets);
+    for (std::size_t i = 0; i < noffsets; ++i) {
+        if (off[i] < 0 || (i > 0 && off[i] < off[i - 1]) || static_cast<std::uint64_t>(off[i]) > nconn)
+            return s_.error_at(cells_mark_, "OFFSETS value " + std::to_string(i) + " (" + std::to_string(off[i]) +
+                                                ") is negative, decreasing or past the " + std::to_string(nconn) +
+                                                " connectivity ids");
+        cells_.offsets[i] = static_cast<std::uint64_t>(off[i]);
+    }
+    if (cells_.offsets[0] != 0) return s_.error_at(cells_mark_, "the first OFFSETS value must be 0");
+    if (cells_.offsets.back() != nconn)
+        return s_.error_at(cells_mark_, "the last OFFSETS value is " + std::to_string(cells_.offsets.back()) +
+                                            ", but CONNECTIVITY has " + std::to_string(nconn) + " ids");
+    cells_.connectivity = std::move(conn);
+    cells_n_ = noffsets - 1;
+    return success();
+}
+
+// Legacy layout: per cell "npts id0 id1 ...", `size` integers in all.
+Result<void> LegacyParser::read_cells_legacy(std::uint64_t ncells, std::uint64_t size) {
+    if (ncells > size)
+        return s_.error_at(cells_mark_, "CELLS declares " + std::to_string(ncells) + " cells in only " +
+                                            std::to_string(size) + " integers");
+    PTVK_TRY(std::vector<std::int64_t> raw, read_ints(size, LegacyType{ValueType::Int32}, "CELLS"));
+    cells_.offsets.clear();
+    cells_.offsets.reserve(ncells + 1);
+    cells_.offsets.push_back(0);
+    cells_.connectivity.clear();
+    cells_.connectivity.reserve(size - ncells);
+    std::size_t p = 0;
+    for (std::size_t c = 0; c < ncells; ++c) {
+        if (p >= raw.size())
+            return s_.error_at(cells_mark_, "CELLS size " + std::to_string(size) + " ends before cell " +
+                                                std::to_string(c) + " of " + std::to_string(ncells));
+        const std::int64_t npts = raw[p++];
+        if (npts < 0 || static_cast<std::uint64_t>(npts) > raw.size() - p)
+            return s_.error_at(cells_mark_, "cell " + std::to_string(c) + " declares " + std::to_string(npts) +
+                                                " points, but only " + std::to_string(raw.size() - p) +
+                                                " integers of the CELLS size remain");
+        cells_.connectivity.insert(cells_.connectivity.end(), raw.begin() + static_cast<std::ptrdiff_t>(p),
+                                   raw.begin() + static_cast<std::ptrdiff_t>(p + static_cast<std::size_t>(npts)));
+        p += static_cast<std::size_t>(npts);
+        cells_.offsets.push_back(cells_.connectivity.size());
+    }
+    if (p != raw.size())
+        return s_.error_at(cells_mark_, "CELLS size is " + std::to_string(size) + ", but its " +
+                                            std::to_string(ncells) + " cells use " + std::to_string(p) + " integers");
+    cells_n_ = ncells;
     return success();
 }
 

@@ -51,6 +51,8 @@ private:
 
     Result<void> read_points();
     Result<void> read_cells();
+    Result<void> read_cells_v51(std::uint64_t noffsets, std::uint64_t nconn);
+    Result<void> read_cells_legacy(std::uint64_t ncells, std::uint64_t size);
     Result<void> read_cell_types();
     Result<void> read_field(Section section);
     Result<void> read_attribute(std::string_view keyword);
