@@ -57,6 +57,10 @@ Result<std::uint64_t> read_uint(TextReader& r, const Where& w) {
     return static_cast<std::uint64_t>(v);
 }
 
+void skip_comment_lines(TextReader& r) {
+    while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
+}
+
 Result<void> expect_end_of_line(TextReader& r, const Where& w) {
     if (r.more_on_line())
         return r.error("unexpected extra value " + quote_token(r.peek_token()) + " after " + describe(w));

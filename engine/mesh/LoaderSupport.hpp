@@ -59,6 +59,10 @@ Result<double> read_real(TextReader& r, const Where& w, bool finite = true);
 Result<std::int64_t> read_int(TextReader& r, const Where& w);
 Result<std::uint64_t> read_uint(TextReader& r, const Where& w);
 
+// Skips blank lines and lines that start with '#' (OFF and UCD comments);
+// leaves the reader at the first character of the next content line.
+void skip_comment_lines(TextReader& r);
+
 // Line-strict formats: nothing may follow the item `w` on its line.
 Result<void> expect_end_of_line(TextReader& r, const Where& w);
 

@@ -21,47 +21,48 @@
 namespace ptvk {
 namespace {
 
-// Skips blank lines and '#' comment lines; leaves the reader at the first
-// character of the next content line.
-void skip_comments(TextReader& r) {
-    while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
-}
+struct OffCounts {
+    std::uint64_t vertices = 0, tets = 0;
+};
 
-}  // namespace
-
-Result<TetMesh> parse_off(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
-    TextReader r(name, data);
-    skip_comments(r);
+// "[OFF] numVerts numTets [n]", checked against the bytes that follow.
+Result<OffCounts> read_counts(TextReader& r) {
+    skip_comment_lines(r);
     if (iequals(r.peek_token(), "OFF")) {
         (void)r.next_token();
-        skip_comments(r);
+        skip_comment_lines(r);
     }
     const auto first = r.peek_token();
     if (!first.empty() && !parse_int(first))
         return r.error("expected the keyword 'OFF' or the vertex count, got " + quote_token(first));
-    PTVK_TRY(const std::uint64_t nv, r.next_uint("the vertex count"));
-    PTVK_TRY(const std::uint64_t nt, r.next_uint("the tet count"));
+    OffCounts n;
+    PTVK_TRY(n.vertices, r.next_uint("the vertex count"));
+    PTVK_TRY(n.tets, r.next_uint("the tet count"));
     if (r.more_on_line()) {
         PTVK_TRY(const std::uint64_t edges, r.next_uint("the edge count (or nothing) after the tet count"));
         (void)edges;
     }
     if (r.more_on_line()) return r.error("unexpected extra value " + quote_token(r.peek_token()) + " after the counts");
-
     // "x y z\n" takes at least 6 bytes and "i j k l\n" at least 8, so larger
     // counts cannot be honest; refuse them before allocating.
     const std::uint64_t left = r.remaining_bytes();
-    if (nv > left / 6 || nt > left / 8 || nv * 6 + nt * 8 > left)
-        return r.error("the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nt) +
-                       " tets, more than the remaining " + std::to_string(left) + " bytes can hold");
-    if (nv > std::numeric_limits<std::uint32_t>::max())
-        return r.error("too many vertices (" + std::to_string(nv) + ") for 32-bit indices");
+    if (n.vertices > left / 6 || n.tets > left / 8 || n.vertices * 6 + n.tets * 8 > left)
+        return r.error("the header declares " + std::to_string(n.vertices) + " vertices and " +
+                       std::to_string(n.tets) + " tets, more than the remaining " + std::to_string(left) +
+                       " bytes can hold");
+    if (n.vertices > std::numeric_limits<std::uint32_t>::max())
+        return r.error("too many vertices (" + std::to_string(n.vertices) + ") for 32-bit indices");
+    return n;
+}
 
-    TetMesh mesh;
+// The vertex lines "x y z [s]"; the scalar (empty if vertex 0 has none)
+// must be on all lines or on none.
+Result<std::vector<double>> read_vertices(TextReader& r, std::uint64_t nv, TetMesh& mesh) {
     mesh.positions.resize(static_cast<std::size_t>(nv));
     std::vector<double> scalar;
     bool has_scalar = false;
     for (std::uint64_t i = 0; i < nv; ++i) {
-        skip_comments(r);
+        skip_comment_lines(r);
         auto& p = mesh.positions[static_cast<std::size_t>(i)];
         PTVK_TRY(p.x, read_real(r, {"vertex", i, "x"}));
         PTVK_TRY(p.y, read_real(r, {"vertex", i, "y"}));
@@ -79,10 +80,14 @@ Result<TetMesh> parse_off(const std::string& name, std::string_view data, const 
         }
         PTVK_CHECK_OK(expect_end_of_line(r, {"vertex", i}));
     }
+    return scalar;
+}
 
+// The tet lines "i j k l" (or "4 i j k l"), indices below nv.
+Result<void> read_tets(TextReader& r, std::uint64_t nt, std::uint64_t nv, TetMesh& mesh) {
     mesh.tets.resize(static_cast<std::size_t>(nt));
     for (std::uint64_t t = 0; t < nt; ++t) {
-        skip_comments(r);
+        skip_comment_lines(r);
         std::int64_t v[5];
         int n = 0;
         for (; n < 4; ++n) {
@@ -104,12 +109,22 @@ Result<TetMesh> parse_off(const std::string& name, std::string_view data, const 
             mesh.tets[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(v[k]);
         }
     }
-    skip_comments(r);
+    return success();
+}
+
+}  // namespace
+
+Result<TetMesh> parse_off(const std::string& name, std::string_view data, const MeshLoadOptions& opts) {
+    TextReader r(name, data);
+    PTVK_TRY(const OffCounts n, read_counts(r));
+    TetMesh mesh;
+    PTVK_TRY(std::vector<double> scalar, read_vertices(r, n.vertices, mesh));
+    PTVK_CHECK_OK(read_tets(r, n.tets, n.vertices, mesh));
+    skip_comment_lines(r);
     if (!r.at_end())
         return r.error("unexpected data " + quote_token(r.peek_token()) + " after the last tet (the header declares " +
-                       std::to_string(nt) + ")");
-
-    if (has_scalar) mesh.add_scalar("scalar", std::move(scalar));
+                       std::to_string(n.tets) + ")");
+    if (!scalar.empty()) mesh.add_scalar("scalar", std::move(scalar));
     PTVK_CHECK_OK(finish_loaded_mesh(mesh, name, opts));
     return mesh;
 }

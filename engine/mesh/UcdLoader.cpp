@@ -262,7 +262,7 @@ Result<TetMesh> parse_ucd(const std::string& name, std::string_view data, const 
                                         "read (a first line of 5 counts: nodes cells node-data cell-data model-data), "
                                         "so write it as ASCII UCD or VTK");
     TextReader r(name, data);
-    while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
+    skip_comment_lines(r);  // '#' lines, at the top of the file only
     PTVK_TRY(const UcdCounts n, read_counts(r));
 
     TetMesh mesh;
