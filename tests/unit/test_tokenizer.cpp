@@ -89,24 +89,21 @@ TEST(TextReader, ReadsTheCallersBytesWithoutCopying) {
     EXPECT_EQ(tok->data(), file.data());  // a view into the file, not a copy
 }
 
+template <class T>
+std::string error_of(const Result<T>& r) {
+    return r.ok() ? "(no error)" : r.error().message;
+}
+
 TEST(TextReader, TypedReadsNameTheLineInErrors) {
     const std::string file = "7\n-2\nx\n1e999\n";
     TextReader r("f.txt", file);
     auto a = r.next_uint("the count");
     ASSERT_TRUE(a.ok());
     EXPECT_EQ(*a, 7u);
-    auto b = r.next_uint("the size");
-    ASSERT_FALSE(b.ok());
-    EXPECT_EQ(b.error().message, "f.txt:2: the size must not be negative, got -2");
-    auto c = r.next_int("the id");
-    ASSERT_FALSE(c.ok());
-    EXPECT_EQ(c.error().message, "f.txt:3: expected an integer for the id, got 'x'");
-    auto d = r.next_double("x");
-    ASSERT_FALSE(d.ok());
-    EXPECT_EQ(d.error().message, "f.txt:4: x is not finite ('1e999')");
-    auto e = r.next_double("y");
-    ASSERT_FALSE(e.ok());
-    EXPECT_EQ(e.error().message, "f.txt:5: unexpected end of file, expected y");
+    EXPECT_EQ(error_of(r.next_uint("the size")), "f.txt:2: the size must not be negative, got -2");
+    EXPECT_EQ(error_of(r.next_int("the id")), "f.txt:3: expected an integer for the id, got 'x'");
+    EXPECT_EQ(error_of(r.next_double("x")), "f.txt:4: x is not finite ('1e999')");
+    EXPECT_EQ(error_of(r.next_double("y")), "f.txt:5: unexpected end of file, expected y");
 }
 
 }  // namespace
