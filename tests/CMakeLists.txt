@@ -13,7 +13,6 @@ endif()
 set(PTVK_SHARED_DATA_DIR "${PTVK_SHARED_DATA_DEFAULT}" CACHE PATH "Root of the outside data sets the tests use")
 
 # Unit tests: one executable, one source file per component.
-file(GLOB PTVK_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ptvk_unit ${PTVK_UNIT_SOURCES})
 target_compile_options(ptvk_unit PRIVATE ${PTVK_WARNINGS})
 target_link_libraries(ptvk_unit PRIVATE ptvk_app PkgConfig::NETCDF GTest::gtest GTest::gtest_main)
@@ -67,13 +66,26 @@ function(ptvk_label label)
 endfunction()
 
 # CLI tests: run the real binary on scenes and files.
-file(GLOB PTVK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
-foreach(t ${PTVK_CLI_TESTS})
+foreach(t ${PTVK_CLI_TEST_FILES})
   include(${t})
+endforeach()
+
+# Every test carries a label by kind (the labels above): the sync-validation
+# run (-L vulkan) and any selection by kind depend on it. The discovered unit
+# tests get theirs from ptvk_unit_properties.cmake.
+get_property(ptvk_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${ptvk_all_tests})
+  get_test_property(${t} LABELS labels)
+  if(NOT labels MATCHES "(^|;)(cpu|vulkan|cli|window)(;|$)")
+    message(FATAL_ERROR "test ${t} has no label by kind (cpu, vulkan, cli or window): it has '${labels}'")
+  endif()
 endforeach()
 
 # Benchmarks print figures and are never run as tests (timings are not
 # asserted); they are built so they cannot rot.
-add_executable(ptvk_bench_sorter ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sorter.cpp)
-target_compile_options(ptvk_bench_sorter PRIVATE ${PTVK_WARNINGS})
-target_link_libraries(ptvk_bench_sorter PRIVATE ptvk_engine)
+foreach(bench sorter reference)
+  add_executable(ptvk_bench_${bench} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_${bench}.cpp)
+  target_compile_options(ptvk_bench_${bench} PRIVATE ${PTVK_WARNINGS})
+  target_compile_definitions(ptvk_bench_${bench} PRIVATE PTVK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(ptvk_bench_${bench} PRIVATE ptvk_engine)
+endforeach()
