@@ -8,6 +8,7 @@ set(PTVK_BASE_SOURCES
     engine/core/FileBytes.cpp
     engine/core/Result.cpp
     engine/core/TextReader.cpp
+    engine/core/Tokenizer.cpp
     engine/mesh/AvsFieldLoader.cpp
     engine/mesh/Base64.cpp
     engine/mesh/CellMesh.cpp
@@ -29,6 +30,7 @@ set(PTVK_BASE_SOURCES
     engine/mesh/StructuredSplit.cpp
     engine/mesh/TetMesh.cpp
     engine/mesh/UcdLoader.cpp
+    engine/mesh/ValueType.cpp
     engine/mesh/VtiLoader.cpp
     engine/mesh/VtkCells.cpp
     engine/mesh/VtkCellsToTets.cpp
@@ -185,6 +187,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_scene.cpp
     tests/unit/test_sorter.cpp
     tests/unit/test_tf_texels.cpp
+    tests/unit/test_tokenizer.cpp
     tests/unit/test_transparent_cull.cpp
     tests/unit/test_xml_tokenizer.cpp)
 
