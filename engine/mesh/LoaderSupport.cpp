@@ -1,6 +1,5 @@
 #include "mesh/LoaderSupport.hpp"
 
-#include <cctype>
 #include <cmath>
 
 namespace ptvk {
@@ -58,6 +57,10 @@ Result<std::uint64_t> read_uint(TextReader& r, const Where& w) {
     return static_cast<std::uint64_t>(v);
 }
 
+void skip_comment_lines(TextReader& r) {
+    while (!r.at_end() && r.text()[r.position()] == '#') (void)r.next_line();
+}
+
 Result<void> expect_end_of_line(TextReader& r, const Where& w) {
     if (r.more_on_line())
         return r.error("unexpected extra value " + quote_token(r.peek_token()) + " after " + describe(w));
@@ -65,8 +68,8 @@ Result<void> expect_end_of_line(TextReader& r, const Where& w) {
 }
 
 std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
     return s;
 }
 

@@ -79,61 +79,69 @@ Result<void> LegacyParser::read_cells() {
         std::string_view rest = s_.data().substr(s_.pos());
         v51 = rest.size() >= 8 && iequals(rest.substr(0, 7), "OFFSETS") && is_space(rest[7]);
     }
-    if (v51) {
-        if (binary_) s_.skip_line();
-        (void)s_.token();  // OFFSETS
-        if (a == 0) return s_.error("CELLS declares 0 offsets; the 5.1 layout needs at least one (0)");
-        PTVK_TRY(LegacyType ot, read_type());
-        PTVK_TRY(std::vector<std::int64_t> off, read_ints(a, ot, "OFFSETS"));
-        auto kw = s_.token();
-        if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote(kw));
-        PTVK_TRY(LegacyType ct, read_type());
-        PTVK_TRY(std::vector<std::int64_t> conn, read_ints(b, ct, "CONNECTIVITY"));
-        cells_.offsets.resize(a);
-        for (std::size_t i = 0; i < a; ++i) {
-            if (off[i] < 0 || (i > 0 && off[i] < off[i - 1]) || static_cast<std::uint64_t>(off[i]) > b)
-                return s_.error_at(cells_mark_, "OFFSETS value " + std::to_string(i) + " (" + std::to_string(off[i]) +
-                                                    ") is negative, decreasing or past the " + std::to_string(b) +
-                                                    " connectivity ids");
-            cells_.offsets[i] = static_cast<std::uint64_t>(off[i]);
-        }
-        if (cells_.offsets[0] != 0) return s_.error_at(cells_mark_, "the first OFFSETS value must be 0");
-        if (cells_.offsets.back() != b)
-            return s_.error_at(cells_mark_, "the last OFFSETS value is " + std::to_string(cells_.offsets.back()) +
-                                                ", but CONNECTIVITY has " + std::to_string(b) + " ids");
-        cells_.connectivity = std::move(conn);
-        cells_n_ = a - 1;
-    } else {
-        // Legacy layout: per cell "npts id0 id1 ...", `b` integers in all.
-        if (a > b) return s_.error_at(cells_mark_, "CELLS declares " + std::to_string(a) + " cells in only " +
-                                                       std::to_string(b) + " integers");
-        PTVK_TRY(std::vector<std::int64_t> raw, read_ints(b, LegacyType{ValueType::Int32}, "CELLS"));
-        cells_.offsets.clear();
-        cells_.offsets.reserve(a + 1);
-        cells_.offsets.push_back(0);
-        cells_.connectivity.clear();
-        cells_.connectivity.reserve(b - a);
-        std::size_t p = 0;
-        for (std::size_t c = 0; c < a; ++c) {
-            if (p >= raw.size())
-                return s_.error_at(cells_mark_, "CELLS size " + std::to_string(b) + " ends before cell " +
-                                                    std::to_string(c) + " of " + std::to_string(a));
-            const std::int64_t npts = raw[p++];
-            if (npts < 0 || static_cast<std::uint64_t>(npts) > raw.size() - p)
-                return s_.error_at(cells_mark_, "cell " + std::to_string(c) + " declares " + std::to_string(npts) +
-                                                    " points, but only " + std::to_string(raw.size() - p) +
-                                                    " integers of the CELLS size remain");
-            cells_.connectivity.insert(cells_.connectivity.end(), raw.begin() + static_cast<std::ptrdiff_t>(p),
-                                       raw.begin() + static_cast<std::ptrdiff_t>(p + static_cast<std::size_t>(npts)));
-            p += static_cast<std::size_t>(npts);
-            cells_.offsets.push_back(cells_.connectivity.size());
-        }
-        if (p != raw.size())
-            return s_.error_at(cells_mark_, "CELLS size is " + std::to_string(b) + ", but its " + std::to_string(a) +
-                                                " cells use " + std::to_string(p) + " integers");
-        cells_n_ = a;
-    }
+    PTVK_CHECK_OK(v51 ? read_cells_v51(a, b) : read_cells_legacy(a, b));
     have_cells_ = true;
+    return success();
+}
+
+// "OFFSETS type" with `noffsets` values, then "CONNECTIVITY type" with `nconn`.
+Result<void> LegacyParser::read_cells_v51(std::uint64_t noffsets, std::uint64_t nconn) {
+    if (binary_) s_.skip_line();
+    (void)s_.token();  // OFFSETS
+    if (noffsets == 0) return s_.error("CELLS declares 0 offsets; the 5.1 layout needs at least one (0)");
+    PTVK_TRY(LegacyType ot, read_type());
+    PTVK_TRY(std::vector<std::int64_t> off, read_ints(noffsets, ot, "OFFSETS"));
+    auto kw = s_.token();
+    if (!iequals(kw, "CONNECTIVITY")) return s_.error("expected 'CONNECTIVITY', got " + quote_token(kw));
+    PTVK_TRY(LegacyType ct, read_type());
+    PTVK_TRY(std::vector<std::int64_t> conn, read_ints(nconn, ct, "CONNECTIVITY"));
+    cells_.offsets.resize(noffsets);
+    for (std::size_t i = 0; i < noffsets; ++i) {
+        if (off[i] < 0 || (i > 0 && off[i] < off[i - 1]) || static_cast<std::uint64_t>(off[i]) > nconn)
+            return s_.error_at(cells_mark_, "OFFSETS value " + std::to_string(i) + " (" + std::to_string(off[i]) +
+                                                ") is negative, decreasing or past the " + std::to_string(nconn) +
+                                                " connectivity ids");
+        cells_.offsets[i] = static_cast<std::uint64_t>(off[i]);
+    }
+    if (cells_.offsets[0] != 0) return s_.error_at(cells_mark_, "the first OFFSETS value must be 0");
+    if (cells_.offsets.back() != nconn)
+        return s_.error_at(cells_mark_, "the last OFFSETS value is " + std::to_string(cells_.offsets.back()) +
+                                            ", but CONNECTIVITY has " + std::to_string(nconn) + " ids");
+    cells_.connectivity = std::move(conn);
+    cells_n_ = noffsets - 1;
+    return success();
+}
+
+// Legacy layout: per cell "npts id0 id1 ...", `size` integers in all.
+Result<void> LegacyParser::read_cells_legacy(std::uint64_t ncells, std::uint64_t size) {
+    if (ncells > size)
+        return s_.error_at(cells_mark_, "CELLS declares " + std::to_string(ncells) + " cells in only " +
+                                            std::to_string(size) + " integers");
+    PTVK_TRY(std::vector<std::int64_t> raw, read_ints(size, LegacyType{ValueType::Int32}, "CELLS"));
+    cells_.offsets.clear();
+    cells_.offsets.reserve(ncells + 1);
+    cells_.offsets.push_back(0);
+    cells_.connectivity.clear();
+    cells_.connectivity.reserve(size - ncells);
+    std::size_t p = 0;
+    for (std::size_t c = 0; c < ncells; ++c) {
+        if (p >= raw.size())
+            return s_.error_at(cells_mark_, "CELLS size " + std::to_string(size) + " ends before cell " +
+                                                std::to_string(c) + " of " + std::to_string(ncells));
+        const std::int64_t npts = raw[p++];
+        if (npts < 0 || static_cast<std::uint64_t>(npts) > raw.size() - p)
+            return s_.error_at(cells_mark_, "cell " + std::to_string(c) + " declares " + std::to_string(npts) +
+                                                " points, but only " + std::to_string(raw.size() - p) +
+                                                " integers of the CELLS size remain");
+        cells_.connectivity.insert(cells_.connectivity.end(), raw.begin() + static_cast<std::ptrdiff_t>(p),
+                                   raw.begin() + static_cast<std::ptrdiff_t>(p + static_cast<std::size_t>(npts)));
+        p += static_cast<std::size_t>(npts);
+        cells_.offsets.push_back(cells_.connectivity.size());
+    }
+    if (p != raw.size())
+        return s_.error_at(cells_mark_, "CELLS size is " + std::to_string(size) + ", but its " +
+                                            std::to_string(ncells) + " cells use " + std::to_string(p) + " integers");
+    cells_n_ = ncells;
     return success();
 }
 
@@ -177,10 +185,25 @@ Result<TetMesh> LegacyParser::build_unstructured() {
     return mesh;
 }
 
-// POINT_DATA and CELL_DATA against a grid of npoints / ncells, and the grid
-// having 3D cells at all.
-Result<void> LegacyParser::check_grid_counts(std::uint64_t npoints, std::uint64_t ncells) {
+namespace {
+
+// The cells of a grid with d points along each axis (an axis of one point
+// adds no layer of cells).
+std::uint64_t grid_cell_count(const std::array<std::uint32_t, 3>& d) {
+    std::uint64_t ncells = 1;
+    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
+    return ncells;
+}
+
+}  // namespace
+
+// POINT_DATA and CELL_DATA against the grid DIMENSIONS give (POINTS, where
+// the dataset has them, was checked against DIMENSIONS when read), and the
+// grid having 3D cells at all.
+Result<void> LegacyParser::check_grid_counts() {
     const auto d = *dims_;
+    const std::uint64_t npoints = std::uint64_t(d[0]) * d[1] * d[2];
+    const std::uint64_t ncells = grid_cell_count(d);
     if (have_point_data_ && point_data_n_ != npoints)
         return s_.error_at(point_data_mark_, "POINT_DATA declares " + std::to_string(point_data_n_) +
                                                  " values, but DIMENSIONS give " + std::to_string(npoints) + " points");
@@ -193,29 +216,28 @@ Result<void> LegacyParser::check_grid_counts(std::uint64_t npoints, std::uint64_
     return success();
 }
 
-// A grid's points (i fastest) split like every structured volume; split_structured
-// emits the same number of tets for each cell, in VTK's cell order (x fastest).
+// The point and cell arrays on a split grid: split_structured emits the
+// same number of tets for each cell, in VTK's cell order (x fastest).
+Result<void> LegacyParser::attach_grid_fields(TetMesh& mesh) {
+    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
+    std::vector<std::uint64_t> first(have_cell_data_ ? grid_cell_count(*dims_) : 0);
+    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
+    return attach_fields(mesh, first);
+}
+
+// A grid's points (i fastest) split like every structured volume.
 Result<TetMesh> LegacyParser::grid_mesh(std::vector<glm::dvec3> positions) {
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
     TetMesh mesh;
     mesh.positions = std::move(positions);
-    split_structured(d, opts_.split, nullptr, mesh.tets);
-    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
-    std::vector<std::uint64_t> first(have_cell_data_ ? ncells : 0);
-    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
-    PTVK_CHECK_OK(attach_fields(mesh, first));
+    split_structured(*dims_, opts_.split, nullptr, mesh.tets);
+    PTVK_CHECK_OK(attach_grid_fields(mesh));
     return mesh;
 }
 
 Result<TetMesh> LegacyParser::build_structured_grid() {
     if (!dims_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no DIMENSIONS");
     if (!points_) return Error::in_file(s_.name(), "STRUCTURED_GRID has no POINTS section");
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    PTVK_CHECK_OK(check_grid_counts(points_->size(), ncells));
+    PTVK_CHECK_OK(check_grid_counts());
     return grid_mesh(std::move(*points_));
 }
 
@@ -225,14 +247,12 @@ Result<TetMesh> LegacyParser::build_rectilinear_grid() {
         if (!coords_[static_cast<std::size_t>(a)])
             return Error::in_file(s_.name(), "RECTILINEAR_GRID has no " + std::string(1, static_cast<char>('X' + a)) +
                                                  "_COORDINATES");
-    const auto d = *dims_;
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    PTVK_CHECK_OK(check_grid_counts(std::uint64_t(d[0]) * d[1] * d[2], ncells));
+    PTVK_CHECK_OK(check_grid_counts());
     // Each axis is backed by file bytes, but their product is not: without
     // an array of the grid's size in the file, the grid would be as large as
     // three short axes claim.
     if (!grid_backed_) return Error::in_file(s_.name(), "RECTILINEAR_GRID has no point or cell data to render");
+    const auto d = *dims_;
     const auto &x = *coords_[0], &y = *coords_[1], &z = *coords_[2];
     std::vector<glm::dvec3> p;
     p.reserve(std::size_t(d[0]) * d[1] * d[2]);
@@ -244,31 +264,14 @@ Result<TetMesh> LegacyParser::build_rectilinear_grid() {
 
 Result<TetMesh> LegacyParser::build_structured_points() {
     if (!dims_) return Error::in_file(s_.name(), "STRUCTURED_POINTS has no DIMENSIONS");
-    const auto d = *dims_;
-    const std::uint64_t npoints = std::uint64_t(d[0]) * d[1] * d[2];
-    std::uint64_t ncells = 1;
-    for (auto v : d) ncells *= v > 1 ? v - 1 : 1;
-    if (have_point_data_ && point_data_n_ != npoints)
-        return s_.error_at(point_data_mark_, "POINT_DATA declares " + std::to_string(point_data_n_) +
-                                                 " values, but DIMENSIONS give " + std::to_string(npoints) + " points");
-    if (have_cell_data_ && cell_data_n_ != ncells)
-        return s_.error_at(cell_data_mark_, "CELL_DATA declares " + std::to_string(cell_data_n_) +
-                                                " values, but DIMENSIONS give " + std::to_string(ncells) + " cells");
-    if (d[0] < 2 || d[1] < 2 || d[2] < 2)
-        return s_.error_at(dims_mark_, "DIMENSIONS " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " +
-                                           std::to_string(d[2]) + " have no 3D cells, so there are zero tetrahedra");
+    PTVK_CHECK_OK(check_grid_counts());
     // The grid itself is only a header; without an array of its size in the
     // file, its size would be whatever the header claims.
     if (!grid_backed_) return Error::in_file(s_.name(), "STRUCTURED_POINTS has no point or cell data to render");
-    TetMesh mesh = volume_to_tets(d, spacing_, {}, opts_.split, "");
+    TetMesh mesh = volume_to_tets(*dims_, spacing_, {}, opts_.split, "");
     mesh.scalars.clear();
     for (auto& p : mesh.positions) p += glm::dvec3(origin_[0], origin_[1], origin_[2]);
-    // split_structured emits the same number of tets for each cell, in
-    // VTK's cell order (x fastest).
-    const std::uint64_t per = opts_.split == HexSplit::Five ? 5 : 6;
-    std::vector<std::uint64_t> first(have_cell_data_ ? ncells : 0);
-    for (std::size_t c = 0; c < first.size(); ++c) first[c] = c * per;
-    PTVK_CHECK_OK(attach_fields(mesh, first));
+    PTVK_CHECK_OK(attach_grid_fields(mesh));
     return mesh;
 }
 

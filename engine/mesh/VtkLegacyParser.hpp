@@ -51,6 +51,8 @@ private:
 
     Result<void> read_points();
     Result<void> read_cells();
+    Result<void> read_cells_v51(std::uint64_t noffsets, std::uint64_t nconn);
+    Result<void> read_cells_legacy(std::uint64_t ncells, std::uint64_t size);
     Result<void> read_cell_types();
     Result<void> read_field(Section section);
     Result<void> read_attribute(std::string_view keyword);
@@ -61,7 +63,8 @@ private:
     Result<TetMesh> build_structured_grid();
     Result<TetMesh> build_rectilinear_grid();
     Result<TetMesh> grid_mesh(std::vector<glm::dvec3> positions);
-    Result<void> check_grid_counts(std::uint64_t npoints, std::uint64_t ncells);
+    Result<void> check_grid_counts();
+    Result<void> attach_grid_fields(TetMesh& mesh);
 
     Result<TetMesh> build_unstructured();
     Result<TetMesh> build_structured_points();
