@@ -6,6 +6,7 @@
 #include "Errors.hpp"
 #include "mesh/CellMesh.hpp"
 #include "mesh/MeshLoader.hpp"
+#include "scene/SceneNames.hpp"
 
 #include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/pair.h>
@@ -33,17 +34,19 @@ std::vector<glm::dvec3> positions_from(const Points& p) {
     return out;
 }
 
-HigherOrder higher_order_from(const std::string& h) {
-    if (h != "corners" && h != "subdivide")
-        throw nb::value_error(("higher_order must be 'corners' or 'subdivide', got '" + h + "'").c_str());
-    return h == "corners" ? HigherOrder::Corners : HigherOrder::Subdivide;
+// An option spelled as in scene files (engine/scene/SceneNames.hpp).
+template <class E>
+E option_from(const char* option, const std::string& name) {
+    if (const std::optional<E> v = from_name<E>(name)) return *v;
+    throw nb::value_error((std::string(option) + " must be one of " + name_list<E>() + ", got '" + name + "'").c_str());
 }
+
+HigherOrder higher_order_from(const std::string& h) { return option_from<HigherOrder>("higher_order", h); }
 
 MeshLoadOptions load_options(const std::string& scalar, const std::string& split, const std::string& higher_order) {
     MeshLoadOptions o;
     o.scalar = scalar;
-    if (split != "five" && split != "six") throw nb::value_error(("split must be 'five' or 'six', got '" + split + "'").c_str());
-    o.split = split == "five" ? HexSplit::Five : HexSplit::Six;
+    o.split = option_from<HexSplit>("split", split);
     o.higher_order = higher_order_from(higher_order);
     return o;
 }

@@ -7,6 +7,7 @@
 #include "Errors.hpp"
 #include "render/Report.hpp"
 #include "run/RenderSetup.hpp"
+#include "scene/SceneNames.hpp"
 
 #include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
@@ -141,7 +142,7 @@ public:
                               {"background", {bg.x, bg.y, bg.z}},
                               {"colouring", colouring_name(sc.render.colouring)},
                               {"sort", sc.render.sort},
-                              {"framebuffer", sc.render.framebuffer == FramebufferFormat::Rgba32f ? "rgba32f" : "rgba16f"},
+                              {"framebuffer", to_name(sc.render.framebuffer)},
                               {"frames", s.default_frames()},
                               {"origin", {o.x, o.y, o.z}},
                               {"passes", passes},

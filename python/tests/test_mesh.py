@@ -73,3 +73,12 @@ def test_file_errors_are_oserror_and_parse_errors_valueerror_with_the_line(tmp_p
     bad.write_text(text)
     with pytest.raises(ValueError, match=r"bad\.vtk:\d+: "):
         ptvk.Mesh.load(bad)
+
+
+def test_load_options_are_spelled_as_in_scene_files(tmp_path):
+    path = write_two_tets_vtk(tmp_path / "two.vtk")
+    assert ptvk.Mesh.load(path, split="six", higher_order="subdivide").tets.shape == (2, 4)
+    with pytest.raises(ValueError, match=r"split must be one of five, six, got 'seven'"):
+        ptvk.Mesh.load(path, split="seven")
+    with pytest.raises(ValueError, match=r"higher_order must be one of corners, subdivide, got 'all'"):
+        ptvk.Mesh.load(path, higher_order="all")

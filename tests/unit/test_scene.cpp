@@ -3,6 +3,7 @@
 // function and the camera.
 #include "scene/Camera.hpp"
 #include "scene/Scene.hpp"
+#include "SceneTestSupport.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -13,20 +14,14 @@
 namespace ptvk {
 namespace {
 
-const char* k_minimal = R"({
-  "version": 1,
-  "mesh": { "generator": { "type": "grid", "cells": [2, 3, 4] } },
-  "transfer_function": { "points": [ { "s": 0, "color": [1, 0, 0], "tau": 1 }, { "s": 1, "color": [0, 0, 1], "tau": 3 } ] }
-})";
+using test::kMinimalScene;
 
 Result<Scene> parse(const std::string& text, std::vector<std::string> sets = {}) {
-    SceneLoadOptions o;
-    o.overrides = std::move(sets);
-    return parse_scene(text, "t.json", std::filesystem::temp_directory_path(), o);
+    return test::parse_scene_text(text, std::move(sets));
 }
 
 TEST(Scene, MinimalSceneHasDefaults) {
-    auto s = parse(k_minimal);
+    auto s = parse(kMinimalScene);
     ASSERT_TRUE(s.ok()) << s.error().message;
     ASSERT_TRUE(s->mesh.generator.has_value());
     EXPECT_EQ(s->mesh.generator->cells[2], 4u);
@@ -36,7 +31,7 @@ TEST(Scene, MinimalSceneHasDefaults) {
 }
 
 TEST(Scene, UnknownKeyNamesItsPath) {
-    std::string text = k_minimal;
+    std::string text = kMinimalScene;
     text.insert(text.rfind('}'), R"(, "camera": { "fovy": 30 })");
     auto s = parse(text);
     ASSERT_FALSE(s.ok());
@@ -44,7 +39,7 @@ TEST(Scene, UnknownKeyNamesItsPath) {
 }
 
 TEST(Scene, NestedUnknownKeyInAnArrayNamesItsIndex) {
-    std::string text = k_minimal;
+    std::string text = kMinimalScene;
     const auto at = text.find("\"tau\": 3");
     text.insert(at, "\"alpha\": 2, ");
     auto s = parse(text);
@@ -57,7 +52,7 @@ TEST(Scene, VersionIsRequiredAndChecked) {
     auto a = parse(R"({ "mesh": {}, "transfer_function": {} })");
     ASSERT_FALSE(a.ok());
     EXPECT_NE(a.error().message.find("version"), std::string::npos);
-    std::string v2 = k_minimal;
+    std::string v2 = kMinimalScene;
     v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 7");
     auto b = parse(v2);
     ASSERT_FALSE(b.ok());
@@ -71,7 +66,7 @@ TEST(Scene, InvalidJsonGivesTheLine) {
 }
 
 TEST(Scene, SetOverridesAnyValue) {
-    auto s = parse(k_minimal, {"image.width=64", "render.sort=bucket:8", "mesh.generator.cells=[5,5,5]",
+    auto s = parse(kMinimalScene, {"image.width=64", "render.sort=bucket:8", "mesh.generator.cells=[5,5,5]",
                                "camera.projection=orthographic"});
     ASSERT_TRUE(s.ok()) << s.error().message;
     EXPECT_EQ(s->image.width, 64u);
@@ -81,17 +76,17 @@ TEST(Scene, SetOverridesAnyValue) {
 }
 
 TEST(Scene, SetOfAnUnknownKeyIsAnError) {
-    auto s = parse(k_minimal, {"image.widht=64"});
+    auto s = parse(kMinimalScene, {"image.widht=64"});
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("$.image.widht: unknown key"), std::string::npos) << s.error().message;
-    auto bad = parse(k_minimal, {"no_equals_sign"});
+    auto bad = parse(kMinimalScene, {"no_equals_sign"});
     ASSERT_FALSE(bad.ok());
 }
 
 TEST(Scene, WrongTypesAndRangesAreErrors) {
     for (const char* set : {"image.width=0", "image.width=\"big\"", "camera.fov_y_deg=500", "render.colouring=fancy",
                             "transfer_function.points=[]", "mesh.generator.max=[-2,0,0]"}) {
-        auto s = parse(k_minimal, {set});
+        auto s = parse(kMinimalScene, {set});
         EXPECT_FALSE(s.ok()) << set;
         if (!s.ok()) {
             EXPECT_NE(s.error().message.find("t.json: $."), std::string::npos) << s.error().message;
@@ -100,7 +95,7 @@ TEST(Scene, WrongTypesAndRangesAreErrors) {
 }
 
 TEST(Scene, UnsortedControlPointsAreAnError) {
-    auto s = parse(k_minimal, {R"(transfer_function.points=[{"s":1},{"s":0}])"});
+    auto s = parse(kMinimalScene, {R"(transfer_function.points=[{"s":1},{"s":0}])"});
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("sorted"), std::string::npos);
 }

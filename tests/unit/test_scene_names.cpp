@@ -2,6 +2,7 @@
 // loader reading every key through them (same spellings, same messages).
 #include "scene/Scene.hpp"
 #include "scene/SceneNames.hpp"
+#include "SceneTestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,17 +13,7 @@
 namespace ptvk {
 namespace {
 
-const char* k_minimal = R"({
-  "version": 1,
-  "mesh": { "generator": { "type": "grid", "cells": [2, 2, 2] } },
-  "transfer_function": { "points": [ { "s": 0, "color": [1, 0, 0], "tau": 1 }, { "s": 1, "color": [0, 0, 1], "tau": 3 } ] }
-})";
-
-Result<Scene> parse_with(const std::string& set) {
-    SceneLoadOptions o;
-    o.overrides = {set};
-    return parse_scene(k_minimal, "t.json", std::filesystem::temp_directory_path(), o);
-}
+Result<Scene> parse_with(const std::string& set) { return test::parse_scene_text(test::kMinimalScene, {set}); }
 
 template <class E>
 void expect_round_trip() {
