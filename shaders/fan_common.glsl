@@ -31,6 +31,11 @@ layout(constant_id = 1) const uint MUTANT = 0u;
 // for a TF and mesh whose optical depth a + b can pass PSI_TAIL_DEPTH.
 layout(constant_id = 2) const bool FAR_CUT = true;
 layout(constant_id = 3) const bool PSI_TAIL = true;
+// A TF whose texels all have the same tau (the scene's opacity is one
+// constant): both ends of every segment have the same optical depth, a = b
+// = q, and Psi(q, q) = int_0^1 e^(-q t) dt = (1 - e^-q) / q in closed form,
+// so the table is not read (FanPass's kConstantTau variant).
+layout(constant_id = 4) const bool CONSTANT_TAU = false;
 layout(location = 0) out vec4 out_color;
 
 // 1 - exp(-x) for x >= 0 without cancellation: in float, 1 - exp(-x) is 0
@@ -82,6 +87,25 @@ float psi_lookup(float a, float b) {
 // since E <= max(a, b) <= 2q, the first dropped term I4/24 <= (2q)^4/24
 // is below 2 q^3 = 2e-6 of 1 - psi >= q/3 (and alpha's series error is
 // below 4.2e-8 relative, one_minus_exp).
+// The weights when a = b = q (a TF of one tau): Psi(q, q) = (1 - e^-q) / q,
+// so alpha = 1 - e^-q = q T2 and 1 - Psi = (q / 2) T3 with the nested
+// series T_k = 1 - (q / k) T_(k+1) (T_13 = 1: the first dropped term is
+// below q^12 / 12! < 2.1e-9 for q < 1). Below q = 1 this keeps every digit
+// that 1 - e^-q and 1 - Psi lose in float; above, 1 - Psi >= 1 - 1/q*0.64
+// and e^-q <= 0.37 lose none. The plain-float mutant takes the closed form
+// at every q.
+vec2 constant_tau_weights(float q, float zeta) {
+    if ((MUTANT & 2u) == 0u && q < 1.0) {
+        float t = 1.0;
+        for (int k = 12; k >= 3; --k) t = 1.0 - q / float(k) * t;
+        const float front = 0.5 * q * t;
+        const float alpha = q * (1.0 - front);
+        return vec2(front, alpha - front);
+    }
+    const float psi = (1.0 - zeta) / q;
+    return vec2(1.0 - psi, psi - zeta);
+}
+
 vec2 segment_weights(float a, float b) {
     const float q = 0.5 * (a + b);
     // One exp for both paths: llvmpipe runs both sides of the branch.
@@ -95,6 +119,7 @@ vec2 segment_weights(float a, float b) {
         const float alpha = q * (1.0 - q * (0.5 - q * (1.0 / 6.0)));  // one_minus_exp's series
         return vec2(front, max(alpha - front, 0.0));
     }
+    if (CONSTANT_TAU) return constant_tau_weights(q, zeta);
     const float psi = psi_lookup(a, b);
     return vec2(1.0 - psi, psi - zeta);
 }

@@ -12,8 +12,10 @@ using uint = std::uint32_t;
 struct vec4 { float x, y, z, w; };
 struct mat4 { vec4 c[4]; };
 #define PTVK_CONST inline constexpr
+#define PTVK_FN inline constexpr
 #else
 #define PTVK_CONST const
+#define PTVK_FN
 #endif
 
 // ---------------------------------------------------------------- case table
@@ -71,6 +73,16 @@ PTVK_CONST uint PT_CASE_INDEX_SHIFT = 16u;
 PTVK_CONST uint PT_FAN_SLOTS = 8u;
 PTVK_CONST uint PT_FAN_INDICES = 12u;
 PTVK_CONST uint PT_FAN_CHUNK = 8192u;  // tets per draw: 8 * 8192 ids fit uint16
+// The pulled draw's indexed indirect commands, one per chunk: chunk c of
+// the `visible` sorted tets draws this many indices of the pattern (0 past
+// the last visible tet) from vertex offset c * PT_FAN_CHUNK * PT_FAN_SLOTS.
+// The CPU sorts (render/SortStage) and the device sort
+// (radix_commands.comp) both write their commands with these.
+PTVK_FN uint fan_chunk_index_count(uint c, uint visible) {
+    const uint first = c * PT_FAN_CHUNK;
+    return visible > first ? (visible - first < PT_FAN_CHUNK ? visible - first : PT_FAN_CHUNK) * PT_FAN_INDICES : 0u;
+}
+PTVK_FN uint fan_chunk_vertex_offset(uint c) { return c * PT_FAN_CHUNK * PT_FAN_SLOTS; }
 
 // ---------------------------------------------------------------- bindings
 // Set 0, shared by the classification and draw pipelines.

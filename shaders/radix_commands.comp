@@ -12,12 +12,9 @@ layout(std430, set = 0, binding = RADIX_BIND_COMMANDS) writeonly buffer Commands
 void main() {
     const uint c = gl_GlobalInvocationID.x;
     if (c >= pc.chunks) return;
-    const uint visible = state[0];
-    const uint first = c * PT_FAN_CHUNK;
-    const uint n = visible > first ? min(PT_FAN_CHUNK, visible - first) : 0u;
-    commands[5u * c + 0u] = n * PT_FAN_INDICES;  // indexCount
+    commands[5u * c + 0u] = fan_chunk_index_count(c, state[0]);  // indexCount
     commands[5u * c + 1u] = 1u;                  // instanceCount
     commands[5u * c + 2u] = 0u;                  // firstIndex
-    commands[5u * c + 3u] = first * PT_FAN_SLOTS;  // vertexOffset
+    commands[5u * c + 3u] = fan_chunk_vertex_offset(c);  // vertexOffset
     commands[5u * c + 4u] = 0u;                  // firstInstance
 }

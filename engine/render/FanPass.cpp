@@ -91,7 +91,7 @@ Result<void> FanPass::create_pipelines(const PassContext& ctx, VkPipelineLayout 
                                        const SceneInputs& inputs) {
     layout_ = layout;
     color_format_ = color_format;
-    const std::uint32_t v = psi_tail(inputs) ? kPsiTail : 0u;
+    const std::uint32_t v = (psi_tail(inputs) ? kPsiTail : 0u) | (preint_ && inputs.tf_constant_tau() ? kConstantTau : 0u);
     PTVK_TRY(variants_[v], make_pipeline(ctx, v));
     if (!ctx.uses(R::Capture)) return success();
     vk::GraphicsPipelineDesc d;
@@ -123,6 +123,7 @@ std::uint32_t FanPass::frame_variant(const CameraState& cam, std::uint32_t near_
         if (-(cam.view * glm::dvec4(x, 1.0)).z >= cam.far_plane * (1.0 - 1e-6)) v |= kFarCut;
     }
     if (psi_tail(inputs)) v |= kPsiTail;
+    if (preint_ && inputs.tf_constant_tau()) v |= kConstantTau;
     return v;
 }
 
@@ -133,11 +134,16 @@ Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t v
     return variants_[variant].handle();
 }
 
+std::string FanPass::variant_name(std::uint32_t variant) const {
+    return std::string(preint_ ? "draw_fans_preintegrated" : "draw_fans_average") + (context_ ? "_context" : "") +
+           ((variant & kNearPath) ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") +
+           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "");
+}
+
 Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_t variant) const {
     const bool near_path = (variant & kNearPath) != 0;
     vk::GraphicsPipelineDesc d;
-    d.name = std::string(preint_ ? "draw_fans_preintegrated" : "draw_fans_average") + (context_ ? "_context" : "") +
-             (near_path ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") + ((variant & kPsiTail) ? "_tail" : "");
+    d.name = variant_name(variant);
     d.layout = layout_;
     d.vertex_shader = indexed_ ? "fan_indexed.vert" : "fan.vert";
     d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (context_ ? "_context" : "") + ".frag";
@@ -149,7 +155,7 @@ Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_
     const std::uint32_t mutant_bits = (m.psi_no_tail ? 1u : 0u) | (m.plain_float_exp ? 2u : 0u) |
                                       (m.near_path_off ? 4u : 0u) | (m.far_cut_off ? 8u : 0u);
     d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits, (variant & kFarCut) ? 1u : 0u,
-                              (variant & kPsiTail) ? 1u : 0u};
+                              (variant & kPsiTail) ? 1u : 0u, (variant & kConstantTau) ? 1u : 0u};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format_};
     d.premultiplied_blend = true;

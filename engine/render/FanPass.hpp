@@ -14,7 +14,8 @@
 // mask, so a feature left in costs every fragment). Bits: kNearPath (the
 // frame has class-5 tets), kFarCut (the far plane cuts the mesh), kPsiTail
 // (a + b can pass the psi table's accurate range: 2 tau_max diag >
-// PSI_TAIL_DEPTH). Variants are built on first use.
+// PSI_TAIL_DEPTH), kConstantTau (pre-integration under a TF of one tau:
+// Psi in closed form, the table not read). Variants are built on first use.
 //
 // The raster-only baseline (render.raster_baseline, benchmarks only)
 // captures the last frame's fan vertices and redraws the same triangles
@@ -38,7 +39,7 @@ class SceneInputs;
 
 class FanPass {
 public:
-    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4;
+    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4, kConstantTau = 8;
 
     // Adds the fan draw (and the baseline's capture and redraw).
     static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque);
@@ -52,6 +53,8 @@ public:
 
     std::uint32_t frame_variant(const CameraState& camera, std::uint32_t near_tets, const SceneInputs& inputs) const;
     Result<VkPipeline> pipeline_for(const PassContext& ctx, std::uint32_t variant);
+    // The variant's pipeline name, e.g. "draw_fans_preintegrated_near_constant_tau".
+    std::string variant_name(std::uint32_t variant) const;
     // Draws `list` with `pipeline` over the target (loaded when an opaque
     // pass drew first, else cleared).
     void record(VkCommandBuffer cmd, const ColorTarget& target, const SharedSet& set, VkPipeline pipeline,
@@ -71,7 +74,7 @@ private:
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkFormat color_format_ = VK_FORMAT_UNDEFINED;
     vk::Buffer fan_indices_;  // the pulled draw's static pattern
-    std::array<vk::Pipeline, 8> variants_;
+    std::array<vk::Pipeline, 16> variants_;
     vk::Buffer capture_;
     vk::Pipeline capture_pipeline_, baseline_pipeline_;
 };

@@ -221,8 +221,9 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     // ---- the sort (a submission of its own on the device, or the CPU).
     PTVK_TRY(m.last_list, m.sort->run(m.ctx, *m.classify, classified, st, f));
     m.inputs->write_frame(f);
-    PTVK_TRY(VkPipeline fan_pipeline,
-             m.fans->pipeline_for(m.ctx, m.fans->frame_variant(cam, st.per_class[5], *m.inputs)));
+    const std::uint32_t variant = m.fans->frame_variant(cam, st.per_class[5], *m.inputs);
+    PTVK_TRY(VkPipeline fan_pipeline, m.fans->pipeline_for(m.ctx, variant));
+    st.draw_variant = m.fans->variant_name(variant);
 
     // ---- last submit: the opaque context, then the fans.
     cmd = m.cmd_draw;

@@ -44,6 +44,7 @@ struct FrameStats {
     std::array<std::uint32_t, 8> per_class{};
     std::string sorter;
     std::string draw_path;  // "indexed" or "pull" (render.draw; gpu-radix always pulls)
+    std::string draw_variant;  // the fan pipeline the frame drew with (FanPass::variant_name)
 };
 
 struct PassInfo {

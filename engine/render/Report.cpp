@@ -18,6 +18,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
             {"classes", classes},
             {"sorter", st.sorter},
             {"draw_path", st.draw_path},
+            {"draw_variant", st.draw_variant},
             {"ms",
              {{"classify_gpu", st.classify_ms},
               {"classify_submit", st.classify_submit_ms},

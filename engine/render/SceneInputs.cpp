@@ -160,7 +160,11 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
     if (!tets_.handle() || partition.order != partition_.order) PTVK_CHECK_OK(upload_tets(ctx, set, std::move(partition)));
     else partition_ = std::move(partition);
     tf_max_tau_ = 0.0f;
-    for (std::uint32_t i = 0; i < n; ++i) tf_max_tau_ = std::max(tf_max_tau_, t.rgba[4 * i + 3]);
+    tf_constant_tau_ = true;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        tf_max_tau_ = std::max(tf_max_tau_, t.rgba[4 * i + 3]);
+        tf_constant_tau_ = tf_constant_tau_ && t.rgba[4 * i + 3] == t.rgba[3];
+    }
     tf_ = tf;
     return vk::upload_image(dev, *ctx.pool, tf_texture_, t.rgba.data(), t.rgba.size() * sizeof(float),
                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);

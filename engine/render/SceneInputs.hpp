@@ -41,6 +41,8 @@ public:
     const TransferFunction& transfer_function() const { return tf_; }
     // The largest TF texel tau, without the opacity scale.
     float tf_max_tau() const { return tf_max_tau_; }
+    // Whether every TF texel has the same tau (one constant opacity).
+    bool tf_constant_tau() const { return tf_constant_tau_; }
     // The frame's constants for `camera` (visible_count left 0).
     shared::PtFrame frame_constants(const PassContext& ctx, const CameraState& camera) const;
     void write_frame(const shared::PtFrame& f) { frame_.write(&f, sizeof(f)); }
@@ -65,6 +67,7 @@ private:
     std::vector<Tet> tets_host_;
     TransferFunction tf_;
     float tf_max_tau_ = 0.0f;
+    bool tf_constant_tau_ = false;
     double scalar_lo_ = 0.0, scalar_hi_ = 1.0;
     Bounds local_bounds_;
 };

@@ -189,17 +189,14 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     return list;
 }
 
-// One indexed indirect command per chunk of PT_FAN_CHUNK visible tets, each
-// replaying the static uint16 pattern of PT_FAN_INDICES per tet from vertex
-// offset first * PT_FAN_SLOTS (fan.vert turns the vertex id back into the
-// order slot). shaders/radix_commands.comp writes the same layout.
+// One indexed indirect command per chunk of PT_FAN_CHUNK visible tets
+// (ptvk_shared.h; fan.vert turns the vertex id back into the order slot).
 std::uint32_t SortStage::write_fan_commands(std::uint32_t visible) {
-    std::uint32_t draws = 0;
-    for (std::uint32_t first = 0; first < visible; first += sh::PT_FAN_CHUNK, ++draws) {
-        const std::uint32_t n = std::min(sh::PT_FAN_CHUNK, visible - first);
-        const VkDrawIndexedIndirectCommand c{n * sh::PT_FAN_INDICES, 1u, 0u,
-                                             static_cast<std::int32_t>(first * sh::PT_FAN_SLOTS), 0u};
-        commands_.write(&c, sizeof(c), VkDeviceSize(draws) * sizeof(c));
+    const std::uint32_t draws = (visible + sh::PT_FAN_CHUNK - 1) / sh::PT_FAN_CHUNK;
+    for (std::uint32_t c = 0; c < draws; ++c) {
+        const VkDrawIndexedIndirectCommand cmd{sh::fan_chunk_index_count(c, visible), 1u, 0u,
+                                               static_cast<std::int32_t>(sh::fan_chunk_vertex_offset(c)), 0u};
+        commands_.write(&cmd, sizeof(cmd), VkDeviceSize(c) * sizeof(cmd));
     }
     return draws;
 }

@@ -11,8 +11,8 @@
 //     (pt/FanIndexStream);
 //   * "gpu-radix": the keys are copied into the device sort's buffers and
 //     never leave the device; the sort writes the order and the commands
-//     itself (shaders/radix_commands.comp writes the same command layout as
-//     write_fan_commands below).
+//     itself (shaders/radix_commands.comp), with the same command
+//     functions of ptvk_shared.h as write_fan_commands.
 #pragma once
 
 #include "core/Result.hpp"

@@ -51,18 +51,26 @@ void add_constant_tf(std::vector<StressCase>& out) {
 }
 
 // Partial pre-integration across its table: tau varies along each ray
-// (scalar ramp in z), from a = b to a >> b and a << b.
+// (scalar ramp in z), from a ~ b to a >> b and a << b; and a TF of one tau,
+// whose Psi(q, q) = (1 - e^-q) / q is taken in closed form.
 void add_psi_regimes(std::vector<StressCase>& out) {
     struct Regime {
         double t0, t1;
         StressMutant (*mutant)();
     };
+    // a ~ b: tau changes by 10% along each ray, so the table is read near
+    // its diagonal (a TF of one tau exactly takes Psi in closed form, the
+    // last regime, where a table mutant could not fail).
+    // For one tau the sort order is what a defect can still get wrong (the
+    // colour ramps along each ray): its mutant composites front to back.
     const Regime regimes[] = {{1e-8, 2e-8, plain_float_exp},
-                              {0.5, 0.5, [] { return coarse_psi_table(16); }},
+                              {0.5, 0.6, [] { return coarse_psi_table(16); }},
                               {1e-3, 1e4, psi_no_tail},
                               {1e4, 1e-3, psi_transposed},
-                              {1e5, 1e5, psi_no_tail},
-                              {2.0, 40.0, psi_transposed}};
+                              {1e5, 2e5, psi_no_tail},
+                              {2.0, 40.0, psi_transposed},
+                              {0.5, 0.5, reversed_sort},
+                              {1e5, 1e5, reversed_sort}};
     for (const Regime& g : regimes) {
         StressCase k;
         k.group = "extinction";
@@ -79,8 +87,10 @@ void add_psi_regimes(std::vector<StressCase>& out) {
         const double tmax = std::max(g.t0, g.t1), q_max = 0.1 * tmax;
         const double rho = fan_thickness_rho(kViewDepth, 0.05);
         k.rel = 27 * kFloatEps + 400.0 * kFloatEps;
-        k.abs = 0.9 * psi_abs_error(q_max) + rho * (saturation(0.5 * tmax) + 0.9 * saturation(q_max));
-        k.why = "linear TF: psi lookup dC*psi_err(q) + thickness rho (x e^-x + dC) + 430 eps of the signal";
+        const bool one_tau = g.t0 == g.t1;  // Psi in closed form: no lookup error
+        k.abs = (one_tau ? 0.0 : 0.9 * psi_abs_error(q_max)) + rho * (saturation(0.5 * tmax) + 0.9 * saturation(q_max));
+        k.why = one_tau ? "one tau, Psi in closed form: thickness rho (x e^-x + dC) + 430 eps of the signal"
+                        : "linear TF: psi lookup dC*psi_err(q) + thickness rho (x e^-x + dC) + 430 eps of the signal";
         k.mutant = g.mutant();
         out.push_back(std::move(k));
     }

@@ -51,5 +51,28 @@ TEST(FanIndexStream, EmptyOrderWritesNothing) {
     EXPECT_EQ(out, 7u);
 }
 
+// The pulled draw's chunk commands (ptvk_shared.h), which the CPU sorts and
+// the device sort both write: every visible tet in exactly one chunk, none
+// past the end, each chunk starting at its own vertex slots.
+TEST(FanChunkCommands, CoverTheVisibleTetsExactlyOnce) {
+    using namespace shared;
+    for (const uint visible : {0u, 1u, PT_FAN_CHUNK - 1, PT_FAN_CHUNK, PT_FAN_CHUNK + 1, 3 * PT_FAN_CHUNK + 17}) {
+        const uint chunks = (visible + PT_FAN_CHUNK - 1) / PT_FAN_CHUNK;
+        std::uint64_t indices = 0;
+        for (uint c = 0; c < chunks + 2; ++c) {
+            const uint n = fan_chunk_index_count(c, visible);
+            EXPECT_EQ(n % PT_FAN_INDICES, 0u);
+            if (c >= chunks) {
+                EXPECT_EQ(n, 0u) << "chunk " << c << " past " << visible << " visible tets";
+            } else if (c + 1 < chunks) {
+                EXPECT_EQ(n, PT_FAN_CHUNK * PT_FAN_INDICES) << "chunk " << c << " is full";
+            }
+            EXPECT_EQ(fan_chunk_vertex_offset(c), c * PT_FAN_CHUNK * PT_FAN_SLOTS);
+            indices += n;
+        }
+        EXPECT_EQ(indices, std::uint64_t(visible) * PT_FAN_INDICES) << visible << " visible tets";
+    }
+}
+
 }  // namespace
 }  // namespace ptvk

@@ -51,6 +51,43 @@ TEST_F(VkTest, SlabAgreesWithTheReference) {
     }
 }
 
+// Under a TF of one tau, pre-integration reads no psi table: Psi(q, q) =
+// (1 - e^-q) / q in closed form (FanPass's kConstantTau variant), which the
+// frame names. The slab's colour varies along every ray, so the colour
+// weights 1 - Psi and Psi - e^-q matter: a wrong closed form (Psi off by
+// even 1%) moves the image by ~1e-3, far above the 2e-5 measured (1.5e-5;
+// the table path gives the same there, its interpolation is that good on
+// these layers). A TF whose tau changes anywhere draws with the table.
+TEST_F(VkTest, ConstantTauSlabIsExactWithoutThePsiTable) {
+    GridGenerator g;
+    g.cells = {6, 6, 3};
+    g.min = {-1.0, -1.0, 0.0};
+    g.max = {1.0, 1.0, 0.37};
+    g.field = GeneratorField::RampZ;
+    g.split = HexSplit::Five;
+    const TetMesh mesh = generate_grid(g);
+    Scene s = basic_scene(48, 48, Colouring::Preintegrated);
+    s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 6.0}, {1.0, {0.0, 0.4, 1.0}, 6.0}};
+    s.camera.projection = Projection::Orthographic;
+    look_down_at_slab(s);
+    auto frame = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated_constant_tau");
+    auto m = pt_vs_reference(*device, mesh, s);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_LT(m->linear.max_abs, 2e-5);
+    EXPECT_EQ(m->linear.nonfinite, 0u);
+
+    s.tf.points.back().tau = 6.5;
+    frame = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated");
+    s.render.colouring = Colouring::Average;
+    frame = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->stats.draw_variant, "draw_fans_average");
+}
+
 TEST_F(VkTest, SingleTetAgreesWithTheReference) {
     TetMesh mesh;
     mesh.positions = {{0.1, -0.2, 0.0}, {1.0, 0.1, 0.2}, {0.2, 0.9, -0.1}, {0.4, 0.3, 0.9}};
