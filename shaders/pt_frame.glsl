@@ -16,5 +16,6 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     vec4 tf_texcoord;
     vec4 tf_cull;
     uint vertex_count;
-    uint frame_pad0, frame_pad1, frame_pad2;
+    uint classified_count;
+    uint frame_pad1, frame_pad2;
 } frame;

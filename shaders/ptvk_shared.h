@@ -178,7 +178,8 @@ struct PtFrame {
     vec4 tf_texcoord;   // TF texture coordinate of u in [0, 1]: u * x + y, texel centres (x = (n-1)/n, y = 0.5/n)
     vec4 tf_cull;       // x = TF texels - 1, y = 1 if transparent tets are left out, z = margin in texels, w unused
     uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
-    uint frame_pad0, frame_pad1, frame_pad2;
+    uint classified_count;  // tets the classification covers (device ids 0..n-1; <= tet_count)
+    uint frame_pad1, frame_pad2;
 };
 
 #ifdef __cplusplus

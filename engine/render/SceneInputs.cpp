@@ -206,7 +206,8 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     // Transparent tets: a margin of one texel (classify_common.glsl).
     f.tf_cull = {float(tf_.resolution - 1), scene.render.cull_transparent ? 1.0f : 0.0f, 1.0f, 0.0f};
     f.vertex_count = ctx.vertex_count;
-    f.tet_count = classified_count();
+    f.tet_count = ctx.tet_count;
+    f.classified_count = classified_count();
     f.grid_width = ctx.grid_w;
     f.visible_count = 0;
     f.psi_size = scene.render.psi_size;

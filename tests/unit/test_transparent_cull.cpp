@@ -8,6 +8,7 @@
 #include "mesh/Generators.hpp"
 #include "scene/TfTexels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ptvk {
@@ -191,6 +192,37 @@ TEST_F(VkTest, CullingAGridChangesNoPixel) {
             EXPECT_EQ(r.max_diff, 0.0) << what;
             EXPECT_GT(r.alpha, 10.0);
         }
+}
+
+// The same with the eye inside the grid: the near-plane tets' corners are
+// vertex ids past every thick vertex of the mesh (FanIndexStream.hpp), also
+// when the classification covers fewer tets than the mesh has.
+TEST_F(VkTest, CullingWithTheEyeInsideChangesNoPixel) {
+    GridGenerator g;
+    g.cells = {12, 11, 10};
+    g.field = GeneratorField::Blobs;
+    const TetMesh mesh = generate_grid(g);
+    for (DrawPath d : {DrawPath::Indexed, DrawPath::Pull}) {
+        Scene s = basic_scene(64, 64, Colouring::Preintegrated);
+        s.render.draw = d;
+        // The eye at the most opaque vertex (the peak of a blob), so the
+        // near-plane tets around it contribute.
+        const auto& sv = mesh.scalar();
+        const std::size_t peak = std::size_t(std::max_element(sv.begin(), sv.end()) - sv.begin());
+        const glm::dvec3 eye = mesh.positions[peak] + glm::dvec3(0.013, 0.007, 0.011);
+        s.camera.eye = eye;
+        s.camera.target = eye + glm::dvec3(0.9, 0.25, -0.7);
+        s.camera.fov_y_deg = 90.0;
+        s.tf.points = {{0.0, {0.1, 0.2, 1.0}, 0.0}, {0.35, {0.1, 0.2, 1.0}, 0.0}, {0.6, {0.1, 1.0, 0.3}, 2.0},
+                       {1.0, {1.0, 0.15, 0.1}, 6.0}};
+        auto on = render_scene_once(*device, mesh, s);
+        ASSERT_TRUE(on.ok()) << on.error().message;
+        EXPECT_GT(on->stats.per_class[5], 0u) << "the eye must be inside: near-plane tets";
+        EXPECT_LT(on->stats.classified, mesh.tet_count());
+        const CullResult r = cull_vs_none(*device, mesh, s);
+        EXPECT_EQ(r.max_diff, 0.0) << draw_path_name(d);
+        EXPECT_GT(r.alpha, 1.0);
+    }
 }
 
 }  // namespace
