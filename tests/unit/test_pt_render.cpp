@@ -218,16 +218,16 @@ TEST_P(SingleTetTest, MatchesCpuSegmentIntegration) {
 
 INSTANTIATE_TEST_SUITE_P(Both, SingleTetTest, ::testing::Values(Colouring::Average, Colouring::Preintegrated));
 
-// The classification images read back from the GPU agree with the CPU
-// classifier in double for a few thousand random tets and several cameras.
-TEST_F(VkTest, GpuClassificationMatchesCpu) {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0), small(-0.15, 0.15);
+// n separate random tets: each centre from `centre()`, its four vertices
+// within `spread` of it per axis, scalars in [0, 1] (the draws interleaved
+// in that order, so a seed gives one mesh).
+template <class Centre>
+TetMesh random_tet_soup(int n, double spread, std::mt19937& rng, Centre centre) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0), small(-spread, spread);
     TetMesh mesh;
-    const int n = 3000;
     std::vector<double> values;
     for (int t = 0; t < n; ++t) {
-        const glm::dvec3 c(u(rng), u(rng), u(rng));
+        const glm::dvec3 c = centre();
         for (int k = 0; k < 4; ++k) {
             mesh.positions.push_back(c + glm::dvec3(small(rng), small(rng), small(rng)));
             values.push_back(0.5 + 0.5 * u(rng));
@@ -236,6 +236,17 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
         mesh.tets.push_back({b, b + 1, b + 2, b + 3});
     }
     mesh.add_scalar("s", values);
+    return mesh;
+}
+
+// The classification images read back from the GPU agree with the CPU
+// classifier in double for a few thousand random tets and several cameras.
+TEST_F(VkTest, GpuClassificationMatchesCpu) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const TetMesh mesh = random_tet_soup(3000, 0.15, rng, [&] { return glm::dvec3(u(rng), u(rng), u(rng)); });
+    const int n = static_cast<int>(mesh.tet_count());
+    const std::vector<double>& values = mesh.scalar();
     Scene s = basic_scene(32, 32, Colouring::Average);
     for (int view = 0; view < 4; ++view) {
         s.camera.projection = view % 2 ? Projection::Orthographic : Projection::Perspective;
@@ -286,22 +297,13 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
 // for w <= 0 and classified the rest.
 TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
     std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(-1.0, 1.0), depth(-0.6, 0.6), small(-0.3, 0.3);
-    TetMesh mesh;
-    const int n = 2000;
-    std::vector<double> values;
-    for (int t = 0; t < n; ++t) {
-        // Centres at view depths 0.4..1.6 in front of an eye at z = 3 looking
-        // down -z with the near plane at 1: many tets cross it.
-        const glm::dvec3 c(0.3 * u(rng), 0.3 * u(rng), 2.0 + depth(rng));
-        for (int k = 0; k < 4; ++k) {
-            mesh.positions.push_back(c + glm::dvec3(small(rng), small(rng), small(rng)));
-            values.push_back(0.5 + 0.5 * u(rng));
-        }
-        const auto b = static_cast<std::uint32_t>(4 * t);
-        mesh.tets.push_back({b, b + 1, b + 2, b + 3});
-    }
-    mesh.add_scalar("s", values);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), depth(-0.6, 0.6);
+    // Centres at view depths 0.4..1.6 in front of an eye at z = 3 looking
+    // down -z with the near plane at 1: many tets cross it.
+    const TetMesh mesh =
+        random_tet_soup(2000, 0.3, rng, [&] { return glm::dvec3(0.3 * u(rng), 0.3 * u(rng), 2.0 + depth(rng)); });
+    const int n = static_cast<int>(mesh.tet_count());
+    const std::vector<double>& values = mesh.scalar();
     Scene s = basic_scene(32, 32, Colouring::Average);
     s.camera.projection = Projection::Perspective;
     s.camera.eye = glm::dvec3(0.0, 0.0, 3.0);
