@@ -36,6 +36,12 @@ layout(constant_id = 3) const bool PSI_TAIL = true;
 // = q, and Psi(q, q) = int_0^1 e^(-q t) dt = (1 - e^-q) / q in closed form,
 // so the table is not read (FanPass's kConstantTau variant).
 layout(constant_id = 4) const bool CONSTANT_TAU = false;
+// A TF whose texels are all equal (one colour, one tau: a homogeneous
+// medium): every lookup returns that texel, so the texture is not read
+// (FanPass's kConstantTf variant). On llvmpipe the two lookups of a
+// pre-integrated fragment are a quarter of its draw: each is a gather per
+// lane.
+layout(constant_id = 5) const bool CONSTANT_TF = false;
 layout(location = 0) out vec4 out_color;
 
 // 1 - exp(-x) for x >= 0 without cancellation: in float, 1 - exp(-x) is 0
@@ -52,7 +58,8 @@ float one_minus_exp(float x) {
 // full vector division for each one left here. textureLod: one level, so
 // no derivatives are needed for a level of detail.
 vec4 tf_lookup(float s) {
-    vec4 t = textureLod(tf_texture, tf_u(s) * frame.tf_texcoord.x + frame.tf_texcoord.y, 0.0);
+    vec4 t = CONSTANT_TF ? frame.tf_constant
+                         : textureLod(tf_texture, tf_u(s) * frame.tf_texcoord.x + frame.tf_texcoord.y, 0.0);
     t.a *= frame.tf_range.z;  // opacity scale
     return t;
 }

@@ -18,4 +18,5 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     uint vertex_count;
     uint classified_count;
     uint frame_pad1, frame_pad2;
+    vec4 tf_constant;
 } frame;

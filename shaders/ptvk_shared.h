@@ -180,6 +180,7 @@ struct PtFrame {
     uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
     uint classified_count;  // tets the classification covers (device ids 0..n-1; <= tet_count)
     uint frame_pad1, frame_pad2;
+    vec4 tf_constant;   // every TF texel when they are all equal (rgb colour, a = tau): FanPass's kConstantTf variant reads this, not the texture
 };
 
 #ifdef __cplusplus

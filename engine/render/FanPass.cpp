@@ -91,7 +91,7 @@ Result<void> FanPass::create_pipelines(const PassContext& ctx, VkPipelineLayout 
                                        const SceneInputs& inputs) {
     layout_ = layout;
     color_format_ = color_format;
-    const std::uint32_t v = (psi_tail(inputs) ? kPsiTail : 0u) | (preint_ && inputs.tf_constant_tau() ? kConstantTau : 0u);
+    const std::uint32_t v = (psi_tail(inputs) ? kPsiTail : 0u) | tf_variant_bits(inputs);
     PTVK_TRY(variants_[v], make_pipeline(ctx, v));
     if (!ctx.uses(R::Capture)) return success();
     vk::GraphicsPipelineDesc d;
@@ -123,8 +123,11 @@ std::uint32_t FanPass::frame_variant(const CameraState& cam, std::uint32_t near_
         if (-(cam.view * glm::dvec4(x, 1.0)).z >= cam.far_plane * (1.0 - 1e-6)) v |= kFarCut;
     }
     if (psi_tail(inputs)) v |= kPsiTail;
-    if (preint_ && inputs.tf_constant_tau()) v |= kConstantTau;
-    return v;
+    return v | tf_variant_bits(inputs);
+}
+
+std::uint32_t FanPass::tf_variant_bits(const SceneInputs& inputs) const {
+    return (preint_ && inputs.tf_constant_tau() ? kConstantTau : 0u) | (inputs.tf_constant() ? kConstantTf : 0u);
 }
 
 Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t variant) {
@@ -137,7 +140,7 @@ Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t v
 std::string FanPass::variant_name(std::uint32_t variant) const {
     return std::string(preint_ ? "draw_fans_preintegrated" : "draw_fans_average") + (context_ ? "_context" : "") +
            ((variant & kNearPath) ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") +
-           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "");
+           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "") + ((variant & kConstantTf) ? "_constant_tf" : "");
 }
 
 Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_t variant) const {
@@ -149,13 +152,15 @@ Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_
     d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (context_ ? "_context" : "") + ".frag";
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
-    // Constant 1 of the fragment stage: the stress-suite mutant bits; 2 and
-    // 3: the far-plane cut and the psi tail (fan_common.glsl).
+    // Constant 1 of the fragment stage: the stress-suite mutant bits; 2 to
+    // 5: the far-plane cut, the psi tail, one tau, one TF texel
+    // (fan_common.glsl).
     const PtMutant& m = ctx.mutant;
     const std::uint32_t mutant_bits = (m.psi_no_tail ? 1u : 0u) | (m.plain_float_exp ? 2u : 0u) |
                                       (m.near_path_off ? 4u : 0u) | (m.far_cut_off ? 8u : 0u);
     d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits, (variant & kFarCut) ? 1u : 0u,
-                              (variant & kPsiTail) ? 1u : 0u, (variant & kConstantTau) ? 1u : 0u};
+                              (variant & kPsiTail) ? 1u : 0u, (variant & kConstantTau) ? 1u : 0u,
+                              (variant & kConstantTf) ? 1u : 0u};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format_};
     d.premultiplied_blend = true;

@@ -15,7 +15,9 @@
 // frame has class-5 tets), kFarCut (the far plane cuts the mesh), kPsiTail
 // (a + b can pass the psi table's accurate range: 2 tau_max diag >
 // PSI_TAIL_DEPTH), kConstantTau (pre-integration under a TF of one tau:
-// Psi in closed form, the table not read). Variants are built on first use.
+// Psi in closed form, the table not read), kConstantTf (every TF texel the
+// same: the TF texture not read, either colouring). Variants are built on
+// first use.
 //
 // The raster-only baseline (render.raster_baseline, benchmarks only)
 // captures the last frame's fan vertices and redraws the same triangles
@@ -39,7 +41,8 @@ class SceneInputs;
 
 class FanPass {
 public:
-    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4, kConstantTau = 8;
+    static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4, kConstantTau = 8,
+                                  kConstantTf = 16;
 
     // Adds the fan draw (and the baseline's capture and redraw).
     static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque);
@@ -69,12 +72,14 @@ private:
                      const FanDrawList& list, bool vertex_input) const;
     Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
     bool psi_tail(const SceneInputs& inputs) const;
+    // kConstantTau and kConstantTf as the TF allows.
+    std::uint32_t tf_variant_bits(const SceneInputs& inputs) const;
 
     bool indexed_ = false, preint_ = false, context_ = false;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkFormat color_format_ = VK_FORMAT_UNDEFINED;
     vk::Buffer fan_indices_;  // the pulled draw's static pattern
-    std::array<vk::Pipeline, 16> variants_;
+    std::array<vk::Pipeline, 32> variants_;
     vk::Buffer capture_;
     vk::Pipeline capture_pipeline_, baseline_pipeline_;
 };

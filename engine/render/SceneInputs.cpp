@@ -160,11 +160,14 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
     if (!tets_.handle() || partition.order != partition_.order) PTVK_CHECK_OK(upload_tets(ctx, set, std::move(partition)));
     else partition_ = std::move(partition);
     tf_max_tau_ = 0.0f;
-    tf_constant_tau_ = true;
+    tf_constant_tau_ = tf_constant_ = true;
     for (std::uint32_t i = 0; i < n; ++i) {
         tf_max_tau_ = std::max(tf_max_tau_, t.rgba[4 * i + 3]);
         tf_constant_tau_ = tf_constant_tau_ && t.rgba[4 * i + 3] == t.rgba[3];
+        for (int c = 0; c < 3; ++c) tf_constant_ = tf_constant_ && t.rgba[4 * i + c] == t.rgba[c];
     }
+    tf_constant_ = tf_constant_ && tf_constant_tau_;
+    std::copy_n(t.rgba.begin(), 4, tf_first_texel_.begin());
     tf_ = tf;
     return vk::upload_image(dev, *ctx.pool, tf_texture_, t.rgba.data(), t.rgba.size() * sizeof(float),
                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -203,6 +206,7 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
                      ? sh::vec4{float(scalar_lo_), float(1.0 / (scalar_hi_ - scalar_lo_)), float(tf_.opacity_scale), 0.0f}
                      : sh::vec4{0.0f, 1.0f, float(tf_.opacity_scale), 0.0f};
     f.tf_texcoord = {float(double(tf_.resolution - 1) / tf_.resolution), float(0.5 / tf_.resolution), 0.0f, 0.0f};
+    f.tf_constant = {tf_first_texel_[0], tf_first_texel_[1], tf_first_texel_[2], tf_first_texel_[3]};
     // Transparent tets: a margin of one texel (classify_common.glsl).
     f.tf_cull = {float(tf_.resolution - 1), scene.render.cull_transparent ? 1.0f : 0.0f, 1.0f, 0.0f};
     f.vertex_count = ctx.vertex_count;

@@ -22,6 +22,7 @@
 #include "vk/Buffer.hpp"
 #include "vk/Image.hpp"
 
+#include <array>
 #include <vector>
 
 namespace ptvk {
@@ -43,6 +44,9 @@ public:
     float tf_max_tau() const { return tf_max_tau_; }
     // Whether every TF texel has the same tau (one constant opacity).
     bool tf_constant_tau() const { return tf_constant_tau_; }
+    // Whether every TF texel is the same, colour and tau (a homogeneous
+    // medium); PtFrame.tf_constant then holds that texel.
+    bool tf_constant() const { return tf_constant_; }
     // The frame's constants for `camera` (visible_count left 0).
     shared::PtFrame frame_constants(const PassContext& ctx, const CameraState& camera) const;
     void write_frame(const shared::PtFrame& f) { frame_.write(&f, sizeof(f)); }
@@ -67,7 +71,8 @@ private:
     std::vector<Tet> tets_host_;
     TransferFunction tf_;
     float tf_max_tau_ = 0.0f;
-    bool tf_constant_tau_ = false;
+    bool tf_constant_tau_ = false, tf_constant_ = false;
+    std::array<float, 4> tf_first_texel_{};
     double scalar_lo_ = 0.0, scalar_hi_ = 1.0;
     Bounds local_bounds_;
 };

@@ -235,8 +235,9 @@ TEST_F(VkTest, ContextPassExistsOnlyWithAGltf) {
         ASSERT_TRUE(r.ok()) << r.error().message;
         const auto mem = device->memory().bytes_by_purpose();
         EXPECT_EQ(reg.count("opaque_context"), with ? 1 : 0);
-        EXPECT_EQ(reg.count("draw_fans_average_context"), with ? 1 : 0);
-        EXPECT_EQ(reg.count("draw_fans_average"), with ? 0 : 1);
+        // basic_scene's TF is one colour and tau: the constant-TF variant.
+        EXPECT_EQ(reg.count("draw_fans_average_context_constant_tf"), with ? 1 : 0);
+        EXPECT_EQ(reg.count("draw_fans_average_constant_tf"), with ? 0 : 1);
         EXPECT_EQ(mem.count("context"), with ? 1u : 0u);
         const auto names = (*r)->resource_names();
         EXPECT_EQ(std::count(names.begin(), names.end(), "opaque_depth"), with ? 1 : 0);

@@ -88,6 +88,57 @@ TEST_F(VkTest, ConstantTauSlabIsExactWithoutThePsiTable) {
     EXPECT_EQ(frame->stats.draw_variant, "draw_fans_average");
 }
 
+// A TF whose texels are all equal (a homogeneous medium, the PTINT
+// workloads' W1 and W3) is drawn without reading the TF texture
+// (FanPass's kConstantTf variant, either colouring), and the frame names it.
+// Its image is the texture path's: the same TF with one end's red moved by
+// 1e-6 (texels no longer equal, so the texture is read again, on the same
+// renderer) moves no pixel by more than 2e-6. A constant path that read the
+// wrong texel, swapped channels or lost the opacity scale (1.7 here) would
+// move the slab by ~1e-1.
+TEST_F(VkTest, ConstantTfDrawsWithoutTheTexture) {
+    GridGenerator g;
+    g.cells = {6, 6, 3};
+    g.min = {-1.0, -1.0, 0.0};
+    g.max = {1.0, 1.0, 0.37};
+    g.field = GeneratorField::RampZ;
+    g.split = HexSplit::Five;
+    const TetMesh mesh = generate_grid(g);
+    for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
+        const char* name = c == Colouring::Average ? "average" : "preintegrated";
+        Scene s = basic_scene(48, 48, c);
+        s.tf.points = {{0.0, {0.2, 0.5, 0.9}, 1.3}, {1.0, {0.2, 0.5, 0.9}, 1.3}};
+        s.tf.opacity_scale = 1.7;
+        s.camera.projection = Projection::Orthographic;
+        look_down_at_slab(s);
+        auto r = PtRenderer::create(*device, mesh, s);
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+        auto st = (*r)->render(cam);
+        ASSERT_TRUE(st.ok()) << st.error().message;
+        EXPECT_NE(st->draw_variant.find("_constant_tf"), std::string::npos) << st->draw_variant;
+        auto constant = (*r)->read_image();
+        ASSERT_TRUE(constant.ok());
+
+        TransferFunction textured = s.tf;
+        textured.points.back().color.x += 1e-6;
+        ASSERT_TRUE((*r)->set_transfer_function(textured).ok());
+        st = (*r)->render(cam);
+        ASSERT_TRUE(st.ok()) << st.error().message;
+        EXPECT_EQ(st->draw_variant.find("_constant_tf"), std::string::npos) << st->draw_variant;
+        auto sampled = (*r)->read_image();
+        ASSERT_TRUE(sampled.ok());
+        ASSERT_EQ(constant->size(), sampled->size());
+        double max_diff = 0.0, alpha = 0.0;
+        for (std::size_t i = 0; i < constant->size(); ++i) {
+            max_diff = std::max(max_diff, std::abs(double((*constant)[i]) - double((*sampled)[i])));
+            if (i % 4 == 3) alpha += (*constant)[i];
+        }
+        EXPECT_LT(max_diff, 2e-6) << name;
+        EXPECT_GT(alpha, 100.0) << name << ": the slab covers most of the 48x48 image";
+    }
+}
+
 TEST_F(VkTest, SingleTetAgreesWithTheReference) {
     TetMesh mesh;
     mesh.positions = {{0.1, -0.2, 0.0}, {1.0, 0.1, 0.2}, {0.2, 0.9, -0.1}, {0.4, 0.3, 0.9}};
