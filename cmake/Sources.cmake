@@ -65,6 +65,7 @@ set(PTVK_BASE_SOURCES
     engine/scene/SceneContext.cpp
     engine/scene/SceneLoader.cpp
     engine/scene/SceneNames.cpp
+    engine/scene/SegmentDepthBounds.cpp
     engine/scene/TfTexels.cpp
     engine/scene/TransferFunction.cpp
     engine/pt/CaseTable.cpp
@@ -192,6 +193,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_scene.cpp
     tests/unit/test_scene_names.cpp
     tests/unit/test_sorter.cpp
+    tests/unit/test_segment_depth_bounds.cpp
     tests/unit/test_tf_texels.cpp
     tests/unit/test_tokenizer.cpp
     tests/unit/test_transparent_cull.cpp

@@ -24,7 +24,8 @@ layout(constant_id = 0) const bool NEAR_PATH = false;
 // engine/render/PtRenderer.hpp); 0 in every normal render. Bits: 1 = the psi
 // table without its tail (clamped at its edge), 2 = 1 - exp(-x), 1 - psi
 // and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped,
-// 8 = segments not cut at the far plane.
+// 8 = segments not cut at the far plane, 16 = Psi's slope series with the
+// slope's sign flipped.
 layout(constant_id = 1) const uint MUTANT = 0u;
 // Compiled in only for the frames that need them (PtRenderer's draw
 // variants): the cut at a far plane that cuts the mesh, and the psi tail,
@@ -42,6 +43,11 @@ layout(constant_id = 4) const bool CONSTANT_TAU = false;
 // pre-integrated fragment are a quarter of its draw: each is a gather per
 // lane.
 layout(constant_id = 5) const bool CONSTANT_TF = false;
+// Every segment of the frame has q = (a + b) / 2 <= 1 and |b - a| / 2 <=
+// 0.15 (SegmentDepthBounds.hpp, checked on the CPU per TF): Psi from its
+// series in the slope (psi_series), the table not read (FanPass's
+// kPsiSeries variant).
+layout(constant_id = 6) const bool PSI_SERIES = false;
 layout(location = 0) out vec4 out_color;
 
 // 1 - exp(-x) for x >= 0 without cancellation: in float, 1 - exp(-x) is 0
@@ -113,6 +119,29 @@ vec2 constant_tau_weights(float q, float zeta) {
     return vec2(1.0 - psi, psi - zeta);
 }
 
+// J_m(q) = int_0^1 (t (1 - t))^m e^(-q t) dt for m = 1, 2, 3 and q <= 1.
+// Term by term, int t^k (t (1 - t))^m dt = (k + m)! m! / (k + 2m + 1)!, so
+// J_m = sum_k c_k q^k with c_0 = m!^2 / (2m + 1)! and c_(k+1) / c_k =
+// -(k + m + 1) / ((k + 1) (k + 2m + 2)), nested below. The terms alternate
+// and shrink for q <= 1, so the first one dropped bounds the error: k = 9
+// for J1 (2.1e-8), 7 for J2 (3.0e-7), 5 for J3 (4.2e-6).
+float series_j(int m, int terms, float q) {
+    float t = 1.0;
+    for (int k = terms - 2; k >= 0; --k) t = 1.0 - q * (float(k + m + 1) / float((k + 1) * (k + 2 * m + 2))) * t;
+    return (m == 1 ? 1.0 / 6.0 : m == 2 ? 1.0 / 30.0 : 1.0 / 140.0) * t;
+}
+
+// Psi(a, b) - Psi(q, q) for segments with q <= 1 and |g| <= 0.15, g = (b -
+// a) / 2. The optical depth at t is E(t) = a t + (b - a) t^2 / 2 = q t - g
+// t (1 - t), so Psi = int e^(-q t) e^(g u) dt with u = t (1 - t) <= 1/4,
+// and e^(g u) = 1 + g u + (g u)^2 / 2 + (g u)^3 / 6 + R with |R| <= (g /
+// 4)^4 / 24 e^(g / 4) <= 8.6e-8: Psi = Psi(q, q) + g J1 + g^2 / 2 J2 + g^3 /
+// 6 J3 + R. With the series' truncations (each times its power of g) the
+// whole stays below 1e-7, under float's own rounding of the table path.
+float psi_series(float q, float g) {
+    return g * (series_j(1, 9, q) + g * (0.5 * series_j(2, 7, q) + g * (1.0 / 6.0) * series_j(3, 5, q)));
+}
+
 vec2 segment_weights(float a, float b) {
     const float q = 0.5 * (a + b);
     // One exp for both paths: llvmpipe runs both sides of the branch.
@@ -127,6 +156,14 @@ vec2 segment_weights(float a, float b) {
         return vec2(front, max(alpha - front, 0.0));
     }
     if (CONSTANT_TAU) return constant_tau_weights(q, zeta);
+    if (PSI_SERIES) {
+        // 1 - Psi and Psi - zeta: Psi(q, q)'s weights, the slope's share
+        // moved from the front to the back (|g J1| <= q / 6 < 1 - Psi(q, q)
+        // ~ q / 2: no cancellation).
+        const vec2 w = constant_tau_weights(q, zeta);
+        const float dpsi = psi_series(q, (MUTANT & 16u) != 0u ? 0.5 * (a - b) : 0.5 * (b - a));
+        return vec2(w.x - dpsi, w.y + dpsi);
+    }
     const float psi = psi_lookup(a, b);
     return vec2(1.0 - psi, psi - zeta);
 }

@@ -82,9 +82,10 @@ void FanPass::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) 
 }
 
 bool FanPass::psi_tail(const SceneInputs& inputs) const {
-    // No segment is longer than the box diagonal, so a + b <= 2 tau_max diag.
-    const double tau = double(inputs.tf_max_tau()) * inputs.transfer_function().opacity_scale;
-    return preint_ && 2.0 * tau * inputs.local_bounds().diagonal() > kPsiTailDepth;
+    // a + b = 2 q, and q is bounded over the tets the draw can see
+    // (SegmentDepthBounds.hpp); the series and one-tau variants read no table.
+    if (!preint_ || (tf_variant_bits(inputs) & (kPsiSeries | kConstantTau)) != 0u) return false;
+    return 2.0 * inputs.segment_bounds().depth > kPsiTailDepth;
 }
 
 Result<void> FanPass::create_pipelines(const PassContext& ctx, VkPipelineLayout layout, VkFormat color_format,
@@ -127,7 +128,11 @@ std::uint32_t FanPass::frame_variant(const CameraState& cam, std::uint32_t near_
 }
 
 std::uint32_t FanPass::tf_variant_bits(const SceneInputs& inputs) const {
-    return (preint_ && inputs.tf_constant_tau() ? kConstantTau : 0u) | (inputs.tf_constant() ? kConstantTf : 0u);
+    std::uint32_t v = inputs.tf_constant() ? kConstantTf : 0u;
+    if (!preint_) return v;
+    if (inputs.tf_constant_tau()) return v | kConstantTau;
+    const SegmentDepthBounds& b = inputs.segment_bounds();
+    return b.depth <= kSeriesMaxDepth && b.slope <= kSeriesMaxSlope ? v | kPsiSeries : v;
 }
 
 Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t variant) {
@@ -140,7 +145,7 @@ Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t v
 std::string FanPass::variant_name(std::uint32_t variant) const {
     return std::string(preint_ ? "draw_fans_preintegrated" : "draw_fans_average") + (context_ ? "_context" : "") +
            ((variant & kNearPath) ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") +
-           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "") + ((variant & kConstantTf) ? "_constant_tf" : "");
+           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "") + ((variant & kConstantTf) ? "_constant_tf" : "") + ((variant & kPsiSeries) ? "_psi_series" : "");
 }
 
 Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_t variant) const {
@@ -153,14 +158,15 @@ Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
     // Constant 1 of the fragment stage: the stress-suite mutant bits; 2 to
-    // 5: the far-plane cut, the psi tail, one tau, one TF texel
-    // (fan_common.glsl).
+    // 6: the far-plane cut, the psi tail, one tau, one TF texel, Psi's
+    // series (fan_common.glsl).
     const PtMutant& m = ctx.mutant;
     const std::uint32_t mutant_bits = (m.psi_no_tail ? 1u : 0u) | (m.plain_float_exp ? 2u : 0u) |
+                                      (m.psi_series_flipped ? 16u : 0u) |
                                       (m.near_path_off ? 4u : 0u) | (m.far_cut_off ? 8u : 0u);
     d.fragment_spec.values = {near_path ? 1u : 0u, mutant_bits, (variant & kFarCut) ? 1u : 0u,
                               (variant & kPsiTail) ? 1u : 0u, (variant & kConstantTau) ? 1u : 0u,
-                              (variant & kConstantTf) ? 1u : 0u};
+                              (variant & kConstantTf) ? 1u : 0u, (variant & kPsiSeries) ? 1u : 0u};
     d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     d.color_formats = {color_format_};
     d.premultiplied_blend = true;

@@ -13,11 +13,12 @@
 // compiled out (llvmpipe runs every branch of a fragment shader under a
 // mask, so a feature left in costs every fragment). Bits: kNearPath (the
 // frame has class-5 tets), kFarCut (the far plane cuts the mesh), kPsiTail
-// (a + b can pass the psi table's accurate range: 2 tau_max diag >
-// PSI_TAIL_DEPTH), kConstantTau (pre-integration under a TF of one tau:
+// (the table is read and a + b can pass its accurate range: twice the
+// segment depth bound of SegmentDepthBounds.hpp > PSI_TAIL_DEPTH), kConstantTau (pre-integration under a TF of one tau:
 // Psi in closed form, the table not read), kConstantTf (every TF texel the
-// same: the TF texture not read, either colouring). Variants are built on
-// first use.
+// same: the TF texture not read, either colouring), kPsiSeries (every
+// segment's optical depths small and close, SegmentDepthBounds.hpp: Psi
+// from its series, the table not read). Variants are built on first use.
 //
 // The raster-only baseline (render.raster_baseline, benchmarks only)
 // captures the last frame's fan vertices and redraws the same triangles
@@ -42,7 +43,10 @@ class SceneInputs;
 class FanPass {
 public:
     static constexpr std::uint32_t kNearPath = 1, kFarCut = 2, kPsiTail = 4, kConstantTau = 8,
-                                  kConstantTf = 16;
+                                  kConstantTf = 16, kPsiSeries = 32;
+    // The bounds within which kPsiSeries is accurate (fan_common.glsl,
+    // psi_series): q = (a + b) / 2 and |b - a| / 2.
+    static constexpr double kSeriesMaxDepth = 1.0, kSeriesMaxSlope = 0.15;
 
     // Adds the fan draw (and the baseline's capture and redraw).
     static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque);
@@ -72,14 +76,14 @@ private:
                      const FanDrawList& list, bool vertex_input) const;
     Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
     bool psi_tail(const SceneInputs& inputs) const;
-    // kConstantTau and kConstantTf as the TF allows.
+    // kConstantTau, kConstantTf and kPsiSeries as the TF allows.
     std::uint32_t tf_variant_bits(const SceneInputs& inputs) const;
 
     bool indexed_ = false, preint_ = false, context_ = false;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkFormat color_format_ = VK_FORMAT_UNDEFINED;
     vk::Buffer fan_indices_;  // the pulled draw's static pattern
-    std::array<vk::Pipeline, 32> variants_;
+    std::array<vk::Pipeline, 64> variants_;
     vk::Buffer capture_;
     vk::Pipeline capture_pipeline_, baseline_pipeline_;
 };

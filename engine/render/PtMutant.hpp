@@ -10,6 +10,7 @@ namespace ptvk {
 struct PtMutant {
     bool psi_transposed = false;      // psi table uploaded transposed (the public PTINT code's flaw)
     bool psi_no_tail = false;         // psi clamped at the table's edge (no rescaled tail)
+    bool psi_series_flipped = false;  // Psi's series in the slope with the slope's sign flipped
     bool plain_float_exp = false;     // 1 - exp(-x), 1 - psi, psi - zeta in plain float
     bool raw_scalars = false;         // scalars uploaded as raw floats, normalised in the shader
     bool near_path_off = false;       // class-5 (near-plane) tets dropped, as VTK does

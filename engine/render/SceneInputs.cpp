@@ -56,6 +56,7 @@ Result<SceneInputs> SceneInputs::create(const PassContext& ctx, const TetMesh& m
     const std::vector<float> v = device_vertices(mesh, ctx.origin, in.scalar_lo_, in.scalar_hi_, ctx.mutant.raw_scalars);
     PTVK_TRY(in.vertices_, vk::upload_buffer(dev, *ctx.pool, v.data(), v.size() * sizeof(float), kStorage, "mesh"));
     in.device_tets_ = device_tets(mesh);
+    in.tet_diameter_ = tet_diameters(mesh.positions, in.device_tets_);
     in.keep_tets_ = keep_tets;
     if (keep_tets) in.tets_host_.resize(in.device_tets_.size());  // filled in place by upload_tets
     in.u_.resize(mesh.vertex_count());
@@ -167,6 +168,8 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
         for (int c = 0; c < 3; ++c) tf_constant_ = tf_constant_ && t.rgba[4 * i + c] == t.rgba[c];
     }
     tf_constant_ = tf_constant_ && tf_constant_tau_;
+    segment_bounds_ = segment_depth_bounds(device_tets_, std::span(partition_.order).first(partition_.candidates), u_,
+                                           tet_diameter_, t, tf.opacity_scale);
     std::copy_n(t.rgba.begin(), 4, tf_first_texel_.begin());
     tf_ = tf;
     return vk::upload_image(dev, *ctx.pool, tf_texture_, t.rgba.data(), t.rgba.size() * sizeof(float),

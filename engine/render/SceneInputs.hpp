@@ -17,6 +17,7 @@
 #include "mesh/TetMesh.hpp"
 #include "render/PassContext.hpp"
 #include "scene/Camera.hpp"
+#include "scene/SegmentDepthBounds.hpp"
 #include "scene/TfTexels.hpp"
 #include "pt/SharedLayout.hpp"
 #include "vk/Buffer.hpp"
@@ -47,6 +48,9 @@ public:
     // Whether every TF texel is the same, colour and tau (a homogeneous
     // medium); PtFrame.tf_constant then holds that texel.
     bool tf_constant() const { return tf_constant_; }
+    // Bounds on the optical depths of any segment the draw can see under
+    // this TF (the classified tets; SegmentDepthBounds.hpp).
+    const SegmentDepthBounds& segment_bounds() const { return segment_bounds_; }
     // The frame's constants for `camera` (visible_count left 0).
     shared::PtFrame frame_constants(const PassContext& ctx, const CameraState& camera) const;
     void write_frame(const shared::PtFrame& f) { frame_.write(&f, sizeof(f)); }
@@ -73,6 +77,8 @@ private:
     float tf_max_tau_ = 0.0f;
     bool tf_constant_tau_ = false, tf_constant_ = false;
     std::array<float, 4> tf_first_texel_{};
+    std::vector<float> tet_diameter_;  // device_tets_'s longest edges
+    SegmentDepthBounds segment_bounds_;
     double scalar_lo_ = 0.0, scalar_hi_ = 1.0;
     Bounds local_bounds_;
 };

@@ -51,20 +51,25 @@ void add_constant_tf(std::vector<StressCase>& out) {
 }
 
 // Partial pre-integration across its table: tau varies along each ray
-// (scalar ramp in z), from a ~ b to a >> b and a << b; and a TF of one tau,
-// whose Psi(q, q) = (1 - e^-q) / q is taken in closed form.
+// (scalar ramp in z), from a ~ b to a >> b and a << b; a TF of one tau,
+// whose Psi(q, q) = (1 - e^-q) / q is taken in closed form; and small, close
+// depths, where Psi comes from its series in the slope (FanPass's
+// kPsiSeries: every segment's q <= 1 and |b - a| / 2 <= 0.15).
 void add_psi_regimes(std::vector<StressCase>& out) {
     struct Regime {
         double t0, t1;
         StressMutant (*mutant)();
+        bool series = false;  // the slab's tets are within the series' bounds
     };
     // a ~ b: tau changes by 10% along each ray, so the table is read near
-    // its diagonal (a TF of one tau exactly takes Psi in closed form, the
-    // last regime, where a table mutant could not fail).
+    // its diagonal at tau 5..6 (a TF of one tau exactly takes Psi in closed
+    // form, where a table mutant could not fail; at tau 0.5..0.6 the depths
+    // are within the series' bounds, and its mutant flips the slope).
     // For one tau the sort order is what a defect can still get wrong (the
     // colour ramps along each ray): its mutant composites front to back.
     const Regime regimes[] = {{1e-8, 2e-8, plain_float_exp},
-                              {0.5, 0.6, [] { return coarse_psi_table(16); }},
+                              {5.0, 6.0, [] { return coarse_psi_table(16); }},
+                              {0.5, 0.6, psi_series_flipped, true},
                               {1e-3, 1e4, psi_no_tail},
                               {1e4, 1e-3, psi_transposed},
                               {1e5, 2e5, psi_no_tail},
@@ -88,9 +93,12 @@ void add_psi_regimes(std::vector<StressCase>& out) {
         const double rho = fan_thickness_rho(kViewDepth, 0.05);
         k.rel = 27 * kFloatEps + 400.0 * kFloatEps;
         const bool one_tau = g.t0 == g.t1;  // Psi in closed form: no lookup error
-        k.abs = (one_tau ? 0.0 : 0.9 * psi_abs_error(q_max)) + rho * (saturation(0.5 * tmax) + 0.9 * saturation(q_max));
-        k.why = one_tau ? "one tau, Psi in closed form: thickness rho (x e^-x + dC) + 430 eps of the signal"
-                        : "linear TF: psi lookup dC*psi_err(q) + thickness rho (x e^-x + dC) + 430 eps of the signal";
+        // The series: Psi within 1e-7 (fan_common.glsl, psi_series).
+        const double psi_error = one_tau ? 0.0 : g.series ? 0.9 * 1e-7 : 0.9 * psi_abs_error(q_max);
+        k.abs = psi_error + rho * (saturation(0.5 * tmax) + 0.9 * saturation(q_max));
+        k.why = one_tau    ? "one tau, Psi in closed form: thickness rho (x e^-x + dC) + 430 eps of the signal"
+                : g.series ? "small depths, Psi's series: dC*1e-7 + thickness rho (x e^-x + dC) + 430 eps of the signal"
+                           : "linear TF: psi lookup dC*psi_err(q) + thickness rho (x e^-x + dC) + 430 eps of the signal";
         k.mutant = g.mutant();
         out.push_back(std::move(k));
     }

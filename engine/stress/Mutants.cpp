@@ -25,6 +25,9 @@ StressMutant psi_transposed() {
 StressMutant psi_no_tail() {
     return renderer("psi without its tail", [](PtMutant& m) { m.psi_no_tail = true; });
 }
+StressMutant psi_series_flipped() {
+    return renderer("psi series, slope sign flipped", [](PtMutant& m) { m.psi_series_flipped = true; });
+}
 StressMutant plain_float_exp() {
     return renderer("1 - exp(-x) in plain float", [](PtMutant& m) { m.plain_float_exp = true; });
 }

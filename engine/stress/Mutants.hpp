@@ -9,6 +9,7 @@ namespace ptvk::stress {
 // Renderer defects.
 StressMutant psi_transposed();   // the psi table's axes swapped (PTINT's flaw)
 StressMutant psi_no_tail();      // psi clamped at optical depth 511
+StressMutant psi_series_flipped();  // Psi's series in the slope, the slope's sign flipped
 StressMutant plain_float_exp();  // 1 - exp(-x), 1 - psi, psi - zeta in plain float
 StressMutant raw_scalars();      // scalars uploaded raw, normalised in the shader in float
 StressMutant near_path_off();    // class-5 tets dropped

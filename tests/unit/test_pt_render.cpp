@@ -387,9 +387,10 @@ TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
         const auto before = device->memory().bytes_by_purpose();
         Scene s = basic_scene(16, 16, c);
-        // tau varies, so pre-integration reads its table (a TF of one tau
-        // builds the closed-form variant instead).
-        s.tf.points.back().tau = 3.0;
+        // tau varies steeply, so pre-integration reads its table (a TF of
+        // one tau builds the closed-form variant instead, and one of small,
+        // close optical depths the series variant).
+        s.tf.points.back().tau = 30.0;
         auto r = PtRenderer::create(*device, mesh, s);
         ASSERT_TRUE(r.ok()) << r.error().message;
         const auto& reg = vk::PipelineRegistry::instance();

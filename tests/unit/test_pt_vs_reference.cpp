@@ -88,6 +88,40 @@ TEST_F(VkTest, ConstantTauSlabIsExactWithoutThePsiTable) {
     EXPECT_EQ(frame->stats.draw_variant, "draw_fans_average");
 }
 
+// Small, close optical depths (every segment's q <= 1 and |b - a| / 2 <=
+// 0.15 by SegmentDepthBounds) take Psi from its series in the slope, not
+// the table (FanPass's kPsiSeries variant), and the frame names it. Here
+// tau ramps from 0.5 to 1.5 along every ray through the slab (depth bound
+// 0.72, slope bound 0.08), with the colour changing too, so the slope's
+// share of the colour weights matters: a series with g's sign flipped moves
+// the image by 5.0e-3, against the bound of 2e-5 (measured 8.2e-6). A steeper ramp
+// (tau 0.5 to 6) is past the slope bound and reads the table.
+TEST_F(VkTest, GentleTauRampIsExactWithoutThePsiTable) {
+    GridGenerator g;
+    g.cells = {6, 6, 3};
+    g.min = {-1.0, -1.0, 0.0};
+    g.max = {1.0, 1.0, 0.37};
+    g.field = GeneratorField::RampZ;
+    g.split = HexSplit::Five;
+    const TetMesh mesh = generate_grid(g);
+    Scene s = basic_scene(48, 48, Colouring::Preintegrated);
+    s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 0.5}, {1.0, {0.0, 0.4, 1.0}, 1.5}};
+    s.camera.projection = Projection::Orthographic;
+    look_down_at_slab(s);
+    auto frame = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated_psi_series");
+    auto m = pt_vs_reference(*device, mesh, s);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_LT(m->linear.max_abs, 2e-5);
+    EXPECT_EQ(m->linear.nonfinite, 0u);
+
+    s.tf.points.back().tau = 6.0;
+    frame = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated");
+}
+
 // A TF whose texels are all equal (a homogeneous medium, the PTINT
 // workloads' W1 and W3) is drawn without reading the TF texture
 // (FanPass's kConstantTf variant, either colouring), and the frame names it.
