@@ -85,7 +85,7 @@ int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); 
 
 
 void main() {
-    const uint tet = uint(gl_FragCoord.y) * frame.grid_width + uint(gl_FragCoord.x);
+    const uint tet = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);
     if (tet >= frame.classified_count) return;
     const uvec4 ids = tets[tet];
     vec3 P[4];

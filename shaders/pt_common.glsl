@@ -23,7 +23,10 @@ vec3 vertex_position(uint v) { return vertices[v].xyz; }
 // is read at texel coordinate u * (N - 1) (engine/scene/TfTexels.hpp).
 float tf_u(float s) { return clamp((s - frame.tf_range.x) * frame.tf_range.y, 0.0, 1.0); }
 
-ivec2 tet_texel(uint tet) { return ivec2(int(tet % frame.grid_width), int(tet / frame.grid_width)); }
+// A tet's texel in the classification grid, grid_width = 2^grid_shift wide:
+// a mask and a shift (an integer division by a uniform is a scalar loop per
+// lane on llvmpipe, in every fan vertex).
+ivec2 tet_texel(uint tet) { return ivec2(int(tet & (frame.grid_width - 1u)), int(tet >> frame.grid_shift)); }
 
 uint case_class(uint word) { return word & PT_CLASS_MASK; }
 // Vertex k (0..3 = a, b, c, d) of the case permutation.

@@ -17,6 +17,7 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     vec4 tf_cull;
     uint vertex_count;
     uint classified_count;
-    uint frame_pad1, frame_pad2;
+    uint grid_shift;
+    uint frame_pad2;
     vec4 tf_constant;
 } frame;

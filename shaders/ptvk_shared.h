@@ -179,7 +179,8 @@ struct PtFrame {
     vec4 tf_cull;       // x = TF texels - 1, y = 1 if transparent tets are left out, z = margin in texels, w unused
     uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
     uint classified_count;  // tets the classification covers (device ids 0..n-1; <= tet_count)
-    uint frame_pad1, frame_pad2;
+    uint grid_shift;    // log2 grid_width: the grid is a power of two wide, so a tet's texel is a shift and a mask
+    uint frame_pad2;
     vec4 tf_constant;   // every TF texel when they are all equal (rgb colour, a = tau): FanPass's kConstantTf variant reads this, not the texture
 };
 

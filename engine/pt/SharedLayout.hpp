@@ -25,6 +25,7 @@ static_assert(offsetof(PtFrame, tf_texcoord) == 288);
 static_assert(offsetof(PtFrame, tf_cull) == 304);
 static_assert(offsetof(PtFrame, vertex_count) == 320);
 static_assert(offsetof(PtFrame, classified_count) == 324);
+static_assert(offsetof(PtFrame, grid_shift) == 328);
 static_assert(offsetof(PtFrame, tf_constant) == 336);
 static_assert(sizeof(PtFrame) == 352);
 static_assert(shared::PT_CASE_COUNT == 81 && shared::PT_CASE_COUNT <= 21 * 4, "case table fits uvec4[21]");

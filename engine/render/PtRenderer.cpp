@@ -20,6 +20,7 @@
 #include "vk/Sync.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -73,13 +74,17 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
     vk::Device& dev = ctx.dev();
     const std::uint32_t tet_count = ctx.tet_count;
     const std::uint32_t max_dim = dev.limits().maxImageDimension2D;
-    ctx.grid_w = std::min<std::uint32_t>(max_dim, static_cast<std::uint32_t>(std::ceil(std::sqrt(double(tet_count)))));
+    // A power of two wide (the shaders find a tet's texel by a shift and a
+    // mask), at least sqrt(tets) and at most the widest power of two the
+    // device allows.
+    const std::uint32_t widest = std::bit_floor(max_dim);
+    ctx.grid_w = std::min(widest, std::bit_ceil(static_cast<std::uint32_t>(std::ceil(std::sqrt(double(tet_count))))));
     ctx.grid_w = std::max(ctx.grid_w, 1u);
     ctx.grid_h = (tet_count + ctx.grid_w - 1) / ctx.grid_w;
     if (ctx.grid_h > max_dim)
         return Error{"the mesh has " + std::to_string(tet_count) + " tets, more than the " +
-                     std::to_string(std::uint64_t(max_dim) * max_dim) + " a " + std::to_string(max_dim) +
-                     "^2 classification image holds"};
+                     std::to_string(std::uint64_t(widest) * max_dim) + " a " + std::to_string(widest) + " x " +
+                     std::to_string(max_dim) + " classification image holds"};
     // Every per-tet array is bound as one storage buffer; the largest is the
     // 16-byte tet records (the device sort's are 4 bytes per key).
     const VkDeviceSize max_range = dev.limits().maxStorageBufferRange;

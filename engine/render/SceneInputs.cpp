@@ -6,6 +6,7 @@
 #include "vk/Upload.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace ptvk {
 
@@ -216,6 +217,7 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     f.tet_count = ctx.tet_count;
     f.classified_count = classified_count();
     f.grid_width = ctx.grid_w;
+    f.grid_shift = static_cast<std::uint32_t>(std::countr_zero(ctx.grid_w));
     f.visible_count = 0;
     f.psi_size = scene.render.psi_size;
     f.clip_planes = {float(cam.near_plane), float(cam.far_plane), 0.0f, 0.0f};
