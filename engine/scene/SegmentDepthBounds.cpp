@@ -65,20 +65,10 @@ SegmentDepthBounds segment_depth_bounds(std::span<const Tet> tets, std::span<con
                                         const TfTexels& texels, double opacity_scale) {
     const TexelTauRange range(texels);
     const std::uint32_t n = texels.count();
-    const double n1 = double(n - 1);
     SegmentDepthBounds b;
     for (const std::uint32_t i : ids) {
-        const Tet& tet = tets[i];
-        double lo = u[tet[0]], hi = lo;
-        for (int k = 1; k < 4; ++k) {
-            lo = std::min(lo, u[tet[k]]);
-            hi = std::max(hi, u[tet[k]]);
-        }
-        lo = std::clamp(lo, 0.0, 1.0);
-        hi = std::clamp(hi, 0.0, 1.0);
         // The classification's margin: one texel plus the rounding of u.
-        const double margin = 1.0 + n1 * 1e-6 * (1.0 + std::max(std::abs(lo), std::abs(hi)));
-        const auto [tau_lo, tau_hi] = range.over(texels_read(lo * n1, hi * n1, margin, n));
+        const auto [tau_lo, tau_hi] = range.over(tet_texels_read(tets[i], u, 1.0, n));
         b.depth = std::max(b.depth, double(tau_hi) * diameter[i]);
         b.slope = std::max(b.slope, 0.5 * (double(tau_hi) - double(tau_lo)) * diameter[i]);
     }

@@ -37,25 +37,27 @@ bool texels_transparent(const TfTexels& t, TexelRange r) {
     return t.opaque_prefix[r.last + 1] == t.opaque_prefix[r.first];
 }
 
+TexelRange tet_texels_read(const Tet& tet, std::span<const double> u, double margin, std::uint32_t n) {
+    double lo = u[tet[0]], hi = lo;
+    for (int k = 1; k < 4; ++k) {
+        lo = std::min(lo, u[tet[k]]);
+        hi = std::max(hi, u[tet[k]]);
+    }
+    lo = std::clamp(lo, 0.0, 1.0);
+    hi = std::clamp(hi, 0.0, 1.0);
+    const double n1 = double(n - 1);
+    return texels_read(lo * n1, hi * n1, margin + n1 * 1e-6 * (1.0 + std::max(std::abs(lo), std::abs(hi))), n);
+}
+
 TetPartition partition_transparent_tets(std::span<const Tet> tets, std::span<const double> u, const TfTexels& t) {
     TetPartition p;
     p.order.resize(tets.size());
     const std::uint32_t n = t.count();
-    const double n1 = double(n - 1);
     std::vector<std::uint32_t> left_out;
     std::uint32_t kept = 0;
     for (std::uint32_t i = 0; i < tets.size(); ++i) {
-        const Tet& tet = tets[i];
-        double lo = u[tet[0]], hi = lo;
-        for (int k = 1; k < 4; ++k) {
-            lo = std::min(lo, u[tet[k]]);
-            hi = std::max(hi, u[tet[k]]);
-        }
-        lo = std::clamp(lo, 0.0, 1.0);
-        hi = std::clamp(hi, 0.0, 1.0);
         // The shader's margin (one texel plus the rounding of u) and one more texel.
-        const double margin = 2.0 + n1 * 1e-6 * (1.0 + std::max(std::abs(lo), std::abs(hi)));
-        if (texels_transparent(t, texels_read(lo * n1, hi * n1, margin, n)))
+        if (texels_transparent(t, tet_texels_read(tets[i], u, 2.0, n)))
             left_out.push_back(i);
         else
             p.order[kept++] = i;

@@ -41,6 +41,12 @@ struct TexelRange {
 };
 TexelRange texels_read(double x0, double x1, double margin, std::uint32_t n);
 
+// The texels that linear samples anywhere in a tet's scalar interval can
+// read: its vertices' u (normalised to the TF domain, clamped to [0, 1]),
+// widened by `margin` texels plus the float rounding of u (relative 1e-6,
+// in texels), as classify.frag's tet_is_transparent widens it by one.
+TexelRange tet_texels_read(const Tet& tet, std::span<const double> u, double margin, std::uint32_t n);
+
 // Whether every texel in r has tau == 0 (by the prefix sums).
 bool texels_transparent(const TfTexels& t, TexelRange r);
 

@@ -23,21 +23,33 @@ Result<MetricsPair> pt_vs_reference(vk::Device& device, const TetMesh& mesh, con
     return compare_images(img, ref, s.image.background);
 }
 
-TEST_F(VkTest, SlabAgreesWithTheReference) {
+// A slab, 6 x 6 x 3 cells of 5 tets, 0.37 thick in z, whose scalar ramps
+// along z: it varies along every ray of the view down the slab.
+TetMesh ramp_slab() {
     GridGenerator g;
     g.cells = {6, 6, 3};
     g.min = {-1.0, -1.0, 0.0};
     g.max = {1.0, 1.0, 0.37};
-    g.field = GeneratorField::RampZ;  // the scalar varies along the rays
+    g.field = GeneratorField::RampZ;
     g.split = HexSplit::Five;
-    const TetMesh mesh = generate_grid(g);
+    return generate_grid(g);
+}
+
+// The slab seen from above, orthographic, at 48 x 48.
+Scene slab_view(Colouring c) {
+    Scene s = basic_scene(48, 48, c);
+    s.camera.projection = Projection::Orthographic;
+    look_down_at_slab(s);
+    return s;
+}
+
+TEST_F(VkTest, SlabAgreesWithTheReference) {
+    const TetMesh mesh = ramp_slab();
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
-        Scene s = basic_scene(48, 48, c);
+        Scene s = slab_view(c);
         // Linear colour and tau over the whole range: no control point
         // inside any segment, so pre-integration is exact up to its table.
         s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 0.5}, {1.0, {0.0, 0.4, 1.0}, 4.0}};
-        s.camera.projection = Projection::Orthographic;
-        look_down_at_slab(s);
         auto m = pt_vs_reference(*device, mesh, s);
         ASSERT_TRUE(m.ok()) << m.error().message;
         // Average colouring evaluates the TF at the mean scalar, so it
@@ -59,17 +71,9 @@ TEST_F(VkTest, SlabAgreesWithTheReference) {
 // the table path gives the same there, its interpolation is that good on
 // these layers). A TF whose tau changes anywhere draws with the table.
 TEST_F(VkTest, ConstantTauSlabIsExactWithoutThePsiTable) {
-    GridGenerator g;
-    g.cells = {6, 6, 3};
-    g.min = {-1.0, -1.0, 0.0};
-    g.max = {1.0, 1.0, 0.37};
-    g.field = GeneratorField::RampZ;
-    g.split = HexSplit::Five;
-    const TetMesh mesh = generate_grid(g);
-    Scene s = basic_scene(48, 48, Colouring::Preintegrated);
+    const TetMesh mesh = ramp_slab();
+    Scene s = slab_view(Colouring::Preintegrated);
     s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 6.0}, {1.0, {0.0, 0.4, 1.0}, 6.0}};
-    s.camera.projection = Projection::Orthographic;
-    look_down_at_slab(s);
     auto frame = render_scene_once(*device, mesh, s);
     ASSERT_TRUE(frame.ok()) << frame.error().message;
     EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated_constant_tau");
@@ -97,17 +101,9 @@ TEST_F(VkTest, ConstantTauSlabIsExactWithoutThePsiTable) {
 // the image by 5.0e-3, against the bound of 2e-5 (measured 8.2e-6). A steeper ramp
 // (tau 0.5 to 6) is past the slope bound and reads the table.
 TEST_F(VkTest, GentleTauRampIsExactWithoutThePsiTable) {
-    GridGenerator g;
-    g.cells = {6, 6, 3};
-    g.min = {-1.0, -1.0, 0.0};
-    g.max = {1.0, 1.0, 0.37};
-    g.field = GeneratorField::RampZ;
-    g.split = HexSplit::Five;
-    const TetMesh mesh = generate_grid(g);
-    Scene s = basic_scene(48, 48, Colouring::Preintegrated);
+    const TetMesh mesh = ramp_slab();
+    Scene s = slab_view(Colouring::Preintegrated);
     s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 0.5}, {1.0, {0.0, 0.4, 1.0}, 1.5}};
-    s.camera.projection = Projection::Orthographic;
-    look_down_at_slab(s);
     auto frame = render_scene_once(*device, mesh, s);
     ASSERT_TRUE(frame.ok()) << frame.error().message;
     EXPECT_EQ(frame->stats.draw_variant, "draw_fans_preintegrated_psi_series");
@@ -131,20 +127,12 @@ TEST_F(VkTest, GentleTauRampIsExactWithoutThePsiTable) {
 // wrong texel, swapped channels or lost the opacity scale (1.7 here) would
 // move the slab by ~1e-1.
 TEST_F(VkTest, ConstantTfDrawsWithoutTheTexture) {
-    GridGenerator g;
-    g.cells = {6, 6, 3};
-    g.min = {-1.0, -1.0, 0.0};
-    g.max = {1.0, 1.0, 0.37};
-    g.field = GeneratorField::RampZ;
-    g.split = HexSplit::Five;
-    const TetMesh mesh = generate_grid(g);
+    const TetMesh mesh = ramp_slab();
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
         const char* name = c == Colouring::Average ? "average" : "preintegrated";
-        Scene s = basic_scene(48, 48, c);
+        Scene s = slab_view(c);
         s.tf.points = {{0.0, {0.2, 0.5, 0.9}, 1.3}, {1.0, {0.2, 0.5, 0.9}, 1.3}};
         s.tf.opacity_scale = 1.7;
-        s.camera.projection = Projection::Orthographic;
-        look_down_at_slab(s);
         auto r = PtRenderer::create(*device, mesh, s);
         ASSERT_TRUE(r.ok()) << r.error().message;
         const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
