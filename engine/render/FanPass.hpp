@@ -59,6 +59,12 @@ public:
                                   const SceneInputs& inputs);
 
     std::uint32_t frame_variant(const CameraState& camera, std::uint32_t near_tets, const SceneInputs& inputs) const;
+    // Whether `variant` samples the psi table (the raster baseline's capture
+    // always does: it is built without the TF's variant bits).
+    bool reads_psi_table(std::uint32_t variant) const {
+        return preint_ && (variant & (kConstantTau | kPsiSeries)) == 0u;
+    }
+    bool preintegrated() const { return preint_; }
     Result<VkPipeline> pipeline_for(const PassContext& ctx, std::uint32_t variant);
     // The variant's pipeline name, e.g. "draw_fans_preintegrated_near_constant_tau".
     std::string variant_name(std::uint32_t variant) const;

@@ -228,6 +228,8 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     m.inputs->write_frame(f);
     const std::uint32_t variant = m.fans->frame_variant(cam, st.per_class[5], *m.inputs);
     PTVK_TRY(VkPipeline fan_pipeline, m.fans->pipeline_for(m.ctx, variant));
+    // Last frame's commands are done (submit_and_wait): the set may change.
+    if (m.fans->reads_psi_table(variant)) PTVK_CHECK_OK(m.inputs->need_psi_table(m.ctx, *m.set));
     st.draw_variant = m.fans->variant_name(variant);
 
     // ---- last submit: the opaque context, then the fans.
@@ -249,6 +251,7 @@ Result<double> PtRenderer::render_raster_baseline() {
     Impl& m = *impl_;
     if (!m.ctx.uses(R::Capture)) return Error{"the raster baseline needs render.raster_baseline = true in the scene"};
     if (!m.color_valid) return Error{"render_raster_baseline: call render() first"};
+    if (m.fans->preintegrated()) PTVK_CHECK_OK(m.inputs->need_psi_table(m.ctx, *m.set));
     return m.fans->run_raster_baseline(m.ctx, *m.target, m.shared_set, m.last_list);
 }
 

@@ -102,13 +102,29 @@ void SceneInputs::add_bindings(const PassContext& ctx, std::vector<vk::Binding>&
 Result<void> SceneInputs::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) {
     PTVK_CHECK_OK(set_transfer_function(ctx, &set, ctx.scene->tf));
     if (ctx.uses(RenderResource::Psi)) {
-        PTVK_CHECK_OK(upload_psi(ctx));
+        // A one-texel stand-in until a frame reads the table (need_psi_table):
+        // a TF of one tau, or of small, close optical depths, never does.
+        const float one = 1.0f;
+        PTVK_TRY(psi_texture_, vk::Image::create(ctx.dev(),
+                                                 {VK_IMAGE_TYPE_2D, VK_FORMAT_R32_SFLOAT, 1, 1,
+                                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
+                                                 "psi_table"));
+        PTVK_CHECK_OK(vk::upload_image(ctx.dev(), *ctx.pool, psi_texture_, &one, sizeof(one),
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
         set.write_sampled_image(sh::BIND_PSI, psi_texture_.view(), sampler_);
     }
     const VkDescriptorType sb = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ub = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     set.write_buffer(sh::BIND_VERTICES, sb, vertices_);
     set.write_buffer(sh::BIND_CASES, ub, cases_);
     set.write_buffer(sh::BIND_FRAME, ub, frame_);
+    return success();
+}
+
+Result<void> SceneInputs::need_psi_table(const PassContext& ctx, vk::DescriptorSet& set) {
+    if (psi_table_ready_) return success();
+    PTVK_CHECK_OK(upload_psi(ctx));
+    set.write_sampled_image(sh::BIND_PSI, psi_texture_.view(), sampler_);
+    psi_table_ready_ = true;
     return success();
 }
 

@@ -1,8 +1,9 @@
 // SceneInputs: what the passes read and never write. The mesh (uploaded
 // once, recentred in double, scalars normalised to the TF domain), the case
 // table, the per-frame constants, the transfer function's texture with the
-// prefix counts of its zero-opacity texels, and the psi table when the
-// colouring pre-integrates.
+// prefix counts of its zero-opacity texels, and the psi table when a
+// frame's draw reads it (pre-integration under a TF with no closed form for
+// Psi: FanPass::reads_psi_table).
 //
 // Transparent tets are left out before the classification sees them: with
 // render.cull_transparent, each TF partitions the tets (TfTexels.hpp,
@@ -32,11 +33,16 @@ class SceneInputs {
 public:
     // Uploads the mesh and the case table; with `keep_tets`, also keeps the
     // uploaded tets on the host (the indexed draw's CPU half names their
-    // vertices). The TF and psi table come with write_descriptors().
+    // vertices). The TF comes with write_descriptors(), the psi table with
+    // the first frame that reads it (need_psi_table).
     static Result<SceneInputs> create(const PassContext& ctx, const TetMesh& mesh, bool keep_tets);
     static void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out);
-    // Uploads the TF and psi table and points `set` at every input.
+    // Uploads the TF and points `set` at every input; the psi table's
+    // binding holds a one-texel stand-in until need_psi_table.
     Result<void> write_descriptors(const PassContext& ctx, vk::DescriptorSet& set);
+    // Computes and uploads the psi table the first time a frame's draw
+    // reads it, and points `set` at it (the set must not be in use).
+    Result<void> need_psi_table(const PassContext& ctx, vk::DescriptorSet& set);
 
     // Re-uploads the TF's texels and its zero-opacity prefix counts only.
     Result<void> set_transfer_function(const PassContext& ctx, vk::DescriptorSet* set, const TransferFunction& tf);
@@ -64,6 +70,7 @@ public:
 
 private:
     Result<void> upload_psi(const PassContext& ctx);
+    bool psi_table_ready_ = false;
     Result<void> upload_tets(const PassContext& ctx, vk::DescriptorSet* set, TetPartition partition);
     vk::Buffer vertices_, tets_, cases_, frame_, tf_opaque_;
     vk::Image tf_texture_, psi_texture_;

@@ -380,6 +380,40 @@ TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
     EXPECT_GT(std::abs(u_perp - want.params.x), 2e-5);
 }
 
+// The psi table is computed and uploaded only when a frame reads it: never
+// under a TF of one tau or of small, close optical depths (their closed
+// form and series), and on the first frame after a TF change that needs it,
+// whose image is then a fresh renderer's bit for bit (a stand-in table left
+// bound would give Psi = 1 everywhere).
+TEST_F(VkTest, PsiTableOnlyWhenAFrameReadsIt) {
+    const TetMesh mesh = slab(0.3);
+    Scene s = basic_scene(16, 16, Colouring::Preintegrated);
+    auto r = PtRenderer::create(*device, mesh, s);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+    const std::uint64_t table = std::uint64_t(512) * 512 * 4;
+    for (double tau_end : {2.0, 2.2}) {  // one tau; then a gentle ramp (the series)
+        TransferFunction tf = s.tf;
+        tf.points.back().tau = tau_end;
+        ASSERT_TRUE((*r)->set_transfer_function(tf).ok());
+        auto st = (*r)->render(cam);
+        ASSERT_TRUE(st.ok()) << st.error().message;
+        EXPECT_LT(device->memory().bytes_by_purpose().at("psi_table"), table) << st->draw_variant;
+    }
+    Scene steep = s;
+    steep.tf.points.back().tau = 30.0;
+    ASSERT_TRUE((*r)->set_transfer_function(steep.tf).ok());
+    auto st = (*r)->render(cam);
+    ASSERT_TRUE(st.ok()) << st.error().message;
+    EXPECT_EQ(st->draw_variant, "draw_fans_preintegrated");
+    EXPECT_EQ(device->memory().bytes_by_purpose().at("psi_table"), table);
+    auto img = (*r)->read_image();
+    ASSERT_TRUE(img.ok());
+    auto fresh = render_scene_once(*device, mesh, steep);
+    ASSERT_TRUE(fresh.ok()) << fresh.error().message;
+    EXPECT_EQ(*img, fresh->pixels);
+}
+
 // Leave out what the scene does not need: with average colouring there is
 // no psi table and no pre-integration pipeline, and the reverse.
 TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
@@ -402,7 +436,11 @@ TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
         } else {
             EXPECT_EQ(reg.count("draw_fans_average"), 0);
             EXPECT_EQ(reg.count("draw_fans_preintegrated"), 1);
-            EXPECT_EQ(mem.at("psi_table"), std::uint64_t(512) * 512 * 4);
+            // The table itself comes with the first frame that reads it.
+            EXPECT_LE(mem.at("psi_table"), 256u);
+            const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+            ASSERT_TRUE((*r)->render(cam).ok());
+            EXPECT_EQ(device->memory().bytes_by_purpose().at("psi_table"), std::uint64_t(512) * 512 * 4);
         }
         EXPECT_EQ(reg.count("classify"), 1);
         // Benchmark-only and on-demand pieces are absent by default.
