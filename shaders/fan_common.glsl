@@ -21,7 +21,7 @@ layout(set = 0, binding = BIND_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 // tets: llvmpipe pays for its loops in every fragment otherwise.
 layout(constant_id = 0) const bool NEAR_PATH = false;
 // Deliberate defects for the stress suite's mutants only (PtMutant in
-// engine/render/PtRenderer.hpp); 0 in every normal render. Bits: 1 = the psi
+// engine/render/PtMutant.hpp); 0 in every normal render. Bits: 1 = the psi
 // table without its tail (clamped at its edge), 2 = 1 - exp(-x), 1 - psi
 // and psi - zeta in plain float, 4 = class-5 (near-plane) tets dropped,
 // 8 = segments not cut at the far plane, 16 = Psi's slope series with the
