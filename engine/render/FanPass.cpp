@@ -145,7 +145,8 @@ Result<VkPipeline> FanPass::pipeline_for(const PassContext& ctx, std::uint32_t v
 std::string FanPass::variant_name(std::uint32_t variant) const {
     return std::string(preint_ ? "draw_fans_preintegrated" : "draw_fans_average") + (context_ ? "_context" : "") +
            ((variant & kNearPath) ? "_near" : "") + ((variant & kFarCut) ? "_far" : "") +
-           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "") + ((variant & kConstantTf) ? "_constant_tf" : "") + ((variant & kPsiSeries) ? "_psi_series" : "");
+           ((variant & kPsiTail) ? "_tail" : "") + ((variant & kConstantTau) ? "_constant_tau" : "") +
+           ((variant & kConstantTf) ? "_constant_tf" : "") + ((variant & kPsiSeries) ? "_psi_series" : "");
 }
 
 Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_t variant) const {

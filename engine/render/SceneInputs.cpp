@@ -177,10 +177,8 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
     }
     if (!tets_.handle() || partition.order != partition_.order) PTVK_CHECK_OK(upload_tets(ctx, set, std::move(partition)));
     else partition_ = std::move(partition);
-    tf_max_tau_ = 0.0f;
     tf_constant_tau_ = tf_constant_ = true;
     for (std::uint32_t i = 0; i < n; ++i) {
-        tf_max_tau_ = std::max(tf_max_tau_, t.rgba[4 * i + 3]);
         tf_constant_tau_ = tf_constant_tau_ && t.rgba[4 * i + 3] == t.rgba[3];
         for (int c = 0; c < 3; ++c) tf_constant_ = tf_constant_ && t.rgba[4 * i + c] == t.rgba[c];
     }

@@ -47,8 +47,6 @@ public:
     // Re-uploads the TF's texels and its zero-opacity prefix counts only.
     Result<void> set_transfer_function(const PassContext& ctx, vk::DescriptorSet* set, const TransferFunction& tf);
     const TransferFunction& transfer_function() const { return tf_; }
-    // The largest TF texel tau, without the opacity scale.
-    float tf_max_tau() const { return tf_max_tau_; }
     // Whether every TF texel has the same tau (one constant opacity).
     bool tf_constant_tau() const { return tf_constant_tau_; }
     // Whether every TF texel is the same, colour and tau (a homogeneous
@@ -81,7 +79,6 @@ private:
     bool keep_tets_ = false;
     std::vector<Tet> tets_host_;
     TransferFunction tf_;
-    float tf_max_tau_ = 0.0f;
     bool tf_constant_tau_ = false, tf_constant_ = false;
     std::array<float, 4> tf_first_texel_{};
     std::vector<float> tet_diameter_;  // device_tets_'s longest edges
