@@ -65,6 +65,8 @@ public:
         return preint_ && (variant & (kConstantTau | kPsiSeries)) == 0u;
     }
     bool preintegrated() const { return preint_; }
+    // kConstantTau, kConstantTf and kPsiSeries as the TF allows.
+    std::uint32_t tf_variant_bits(const SceneInputs& inputs) const;
     Result<VkPipeline> pipeline_for(const PassContext& ctx, std::uint32_t variant);
     // The variant's pipeline name, e.g. "draw_fans_preintegrated_near_constant_tau".
     std::string variant_name(std::uint32_t variant) const;
@@ -82,8 +84,6 @@ private:
                      const FanDrawList& list, bool vertex_input) const;
     Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
     bool psi_tail(const SceneInputs& inputs) const;
-    // kConstantTau, kConstantTf and kPsiSeries as the TF allows.
-    std::uint32_t tf_variant_bits(const SceneInputs& inputs) const;
 
     bool indexed_ = false, preint_ = false, context_ = false;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;

@@ -179,6 +179,10 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     PTVK_CHECK_OK(create_passes(mesh, context));
     PTVK_CHECK_OK(create_descriptors());
     PTVK_CHECK_OK(create_pipelines());
+    // The scene's own TF: a psi table it reads is built here, with the rest
+    // of the set-up, not inside the first frame's time (a later TF that
+    // needs it gets it on its first frame).
+    if (fans->reads_psi_table(fans->tf_variant_bits(*inputs))) PTVK_CHECK_OK(inputs->need_psi_table(ctx, *set));
     PTVK_TRY(cmd_classify, pool->allocate());
     PTVK_TRY(cmd_draw, pool->allocate());
     PTVK_TRY(auto q, vk::TimestampQueries::create(ctx.dev(), 4));

@@ -38,7 +38,9 @@ public:
     static Result<SceneInputs> create(const PassContext& ctx, const TetMesh& mesh, bool keep_tets);
     static void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out);
     // Uploads the TF and points `set` at every input; the psi table's
-    // binding holds a one-texel stand-in until need_psi_table.
+    // binding holds a one-texel stand-in until need_psi_table (the renderer
+    // calls it at build time when the scene's TF reads the table, else on
+    // the first frame that does).
     Result<void> write_descriptors(const PassContext& ctx, vk::DescriptorSet& set);
     // Computes and uploads the psi table the first time a frame's draw
     // reads it, and points `set` at it (the set must not be in use).

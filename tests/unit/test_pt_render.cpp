@@ -382,9 +382,10 @@ TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
 
 // The psi table is computed and uploaded only when a frame reads it: never
 // under a TF of one tau or of small, close optical depths (their closed
-// form and series), and on the first frame after a TF change that needs it,
-// whose image is then a fresh renderer's bit for bit (a stand-in table left
-// bound would give Psi = 1 everywhere).
+// form and series; the scene's TF here is of one tau, so the renderer is
+// built without it), and on the first frame after a TF change that needs
+// it, whose image is then a fresh renderer's bit for bit (a stand-in table
+// left bound would give Psi = 1 everywhere).
 TEST_F(VkTest, PsiTableOnlyWhenAFrameReadsIt) {
     const TetMesh mesh = slab(0.3);
     Scene s = basic_scene(16, 16, Colouring::Preintegrated);
@@ -436,11 +437,8 @@ TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
         } else {
             EXPECT_EQ(reg.count("draw_fans_average"), 0);
             EXPECT_EQ(reg.count("draw_fans_preintegrated"), 1);
-            // The table itself comes with the first frame that reads it.
-            EXPECT_LE(mem.at("psi_table"), 256u);
-            const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-            ASSERT_TRUE((*r)->render(cam).ok());
-            EXPECT_EQ(device->memory().bytes_by_purpose().at("psi_table"), std::uint64_t(512) * 512 * 4);
+            // The scene's own TF reads the table: it is built with the renderer.
+            EXPECT_EQ(mem.at("psi_table"), std::uint64_t(512) * 512 * 4);
         }
         EXPECT_EQ(reg.count("classify"), 1);
         // Benchmark-only and on-demand pieces are absent by default.
