@@ -150,13 +150,12 @@ TEST_F(VkTest, ConstantTfDrawsWithoutTheTexture) {
         EXPECT_EQ(st->draw_variant.find("_constant_tf"), std::string::npos) << st->draw_variant;
         auto sampled = (*r)->read_image();
         ASSERT_TRUE(sampled.ok());
-        ASSERT_EQ(constant->size(), sampled->size());
-        double max_diff = 0.0, alpha = 0.0;
-        for (std::size_t i = 0; i < constant->size(); ++i) {
-            max_diff = std::max(max_diff, std::abs(double((*constant)[i]) - double((*sampled)[i])));
-            if (i % 4 == 3) alpha += (*constant)[i];
-        }
-        EXPECT_LT(max_diff, 2e-6) << name;
+        const RgbaImage a{s.image.width, s.image.height, *constant}, b{s.image.width, s.image.height, *sampled};
+        auto m = compare_images(a, b, s.image.background);
+        ASSERT_TRUE(m.ok()) << m.error().message;
+        EXPECT_LT(m->linear.max_abs, 2e-6) << name;
+        double alpha = 0.0;
+        for (std::size_t i = 3; i < constant->size(); i += 4) alpha += (*constant)[i];
         EXPECT_GT(alpha, 100.0) << name << ": the slab covers most of the 48x48 image";
     }
 }
