@@ -85,11 +85,17 @@ set(PTVK_SHADER_SOURCES
     shaders/fan.vert
     shaders/fan_average.frag
     shaders/fan_average_context.frag
+    shaders/fan_average_context_silhouette.frag
+    shaders/fan_average_silhouette.frag
     shaders/fan_capture.vert
     shaders/fan_indexed.vert
     shaders/fan_indexed_capture.vert
     shaders/fan_preint.frag
     shaders/fan_preint_context.frag
+    shaders/fan_preint_context_silhouette.frag
+    shaders/fan_preint_silhouette.frag
+    shaders/fan_silhouette.vert
+    shaders/fan_silhouette_capture.vert
     shaders/opaque.frag
     shaders/opaque.vert
     shaders/radix_commands.comp

@@ -8,8 +8,16 @@ layout(set = 0, binding = BIND_TF) uniform sampler1D tf_texture;  // rgb colour,
 layout(set = 0, binding = BIND_PSI) uniform sampler2D psi_texture;  // x = back, y = front
 #endif
 
+#ifndef PT_SILHOUETTE
+#define PT_SILHOUETTE 0
+#endif
+#if PT_SILHOUETTE
+#define PT_SILHOUETTE_IO flat in
+#include "fan_silhouette_interface.glsl"
+#else
 layout(location = 0) in vec4 v_ray;  // (sf, sb * r, A, r): fan_vertex.glsl
 layout(location = 1) flat in uint v_near_tet;
+#endif
 #ifndef PT_CONTEXT_DEPTH
 #define PT_CONTEXT_DEPTH 0
 #endif
@@ -227,26 +235,81 @@ float depth_from_ndc(float z_ndc) {
     return frame.eye_ortho.w > 0.5 ? (P[3][2] - z_ndc) / P[2][2] : P[3][2] / (z_ndc + P[2][2]);
 }
 
+#if PT_SILHOUETTE
+// The fan's interpolants at this pixel, from the tet's fan in screen space
+// (fan_silhouette_vertex.glsl): the piece (T, corner i, corner i + 1) that
+// holds the pixel, its screen-space barycentrics, and the rasteriser's
+// perspective-correct interpolation done here. With p the pixel minus T and
+// e_k = [corner k x p], the barycentrics of p in piece i are
+//   l_(i+1) = e_i / [corner i x corner i+1],  l_i = -e_(i+1) / [...],
+// l_T = 1 - l_i - l_(i+1). The piece is the one where min(l_i, l_(i+1)) is
+// largest: inside the outline the piece whose wedge holds p (both >= 0;
+// the wedges do not overlap), and for a pixel the rasteriser covers a hair
+// outside the outline (its vertex snap) the piece whose wedge holds it,
+// continued, as the fan's own triangle there would be. The interpolants
+// are continuous across the fan's spokes, so a pixel on a spoke gets the
+// same value from either piece.
+// Perspective: an attribute is sum(l_k h_k X_k) / sum(l_k h_k), h = 1 / w,
+// and gl_FragCoord.w is sum(l_k h_k); orthographic: sum(l_k X_k) (h_k is
+// then z_ndc, interpolated for the front depth as gl_FragCoord.z is).
+void fan_segment(vec2 ndc, out float sf, out float sb, out float z_front, out float dz) {
+    const vec2 p = ndc - v_thick.xy;
+    vec4 e;
+    for (int k = 0; k < 4; ++k) e[k] = v_corner[k].x * p.y - v_corner[k].y * p.x;
+    float best = -3.0e38, li = 0.0, lj = 0.0;
+    vec2 ci = vec2(0.0), cj = vec2(0.0);  // (h, s) of the piece's two corners
+    for (int i = 0; i < 4; ++i) {
+        const int j = (i + 1) & 3;
+        const float wi = -e[j] * v_inv_area[i], wj = e[i] * v_inv_area[i];
+        const float score = min(wi, wj);
+        if (v_inv_area[i] != 0.0 && score > best) {
+            best = score;
+            li = wi;
+            lj = wj;
+            ci = v_corner[i].zw;
+            cj = v_corner[j].zw;
+        }
+    }
+    const float lt = 1.0 - li - lj;
+    const bool ortho = frame.eye_ortho.w > 0.5;
+    const float ot = ortho ? lt : lt * v_thick.z, oi = ortho ? li : li * ci.x, oj = ortho ? lj : lj * cj.x;
+    // W = gl_FragCoord.w and N = r * W of the fan's fan_segment below (thin
+    // corners have r = 1, sb = sf = s and A = 0).
+    const float W = ot + oi + oj, N = ot * v_thick_ray.z + oi + oj;
+    sf = (ot * v_thick.w + oi * ci.y + oj * cj.y) / W;
+    sb = (ot * v_thick_ray.x + oi * ci.y + oj * cj.y) / N;
+    dz = abs(ot * v_thick_ray.y) / (W * N);
+    z_front = ortho ? depth_from_ndc(lt * v_thick.z + li * ci.x + lj * cj.x) : 1.0 / W;
+}
+#else
+// The fan's interpolants at this pixel, as the rasteriser interpolated them
+// over the fan triangle (fan_vertex.glsl): the scalars, the front surface's
+// view depth and the segment's extent in view depth, z_b - z_f = A / (r *
+// gl_FragCoord.w), gl_FragCoord.w = 1 / w.
+// A is >= 0 at every vertex, but a pixel the rasteriser covers (after
+// its 1/256-pixel vertex snap) may lie a hair outside the triangle's
+// float plane, where A extrapolates below 0 across a silhouette edge.
+// There the segment belongs to the cell beyond that edge, whose
+// thickness also starts at 0 on it: the mirror image, |A|, is the
+// first-order estimate, where a clamp at 0 would lose that cell's share
+// and a negative length would make alpha negative (the stress suite's
+// "preint tau" cases).
+void fan_segment(vec2 ndc, out float sf, out float sb, out float z_front, out float dz) {
+    // One division for both ratios below (1 / (r * gl_FragCoord.w)).
+    const float inv_rw = 1.0 / (v_ray.w * gl_FragCoord.w);
+    sf = v_ray.x;
+    sb = v_ray.y * inv_rw * gl_FragCoord.w;  // (sb * r) / r, see fan_vertex.glsl
+    z_front = frame.eye_ortho.w > 0.5 ? depth_from_ndc(gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
+    dz = abs(v_ray.z) * inv_rw;
+}
+#endif
+
 void main() {
     // This pixel's ray in eye space, per unit of view depth (PtFrame.pixel_ray).
     const vec2 ndc = gl_FragCoord.xy * frame.pixel_ray.xy - 1.0;
     const vec3 ray = vec3((ndc + frame.ray_offset.xy) * frame.ray_offset.zw, -1.0);
-    // One division for both ratios below (1 / (r * gl_FragCoord.w)).
-    const float inv_rw = 1.0 / (v_ray.w * gl_FragCoord.w);
-    float sf = v_ray.x;
-    float sb = v_ray.y * inv_rw * gl_FragCoord.w;  // (sb * r) / r, see fan_vertex.glsl
-    // The front surface's view depth, and the segment's extent in view
-    // depth: z_b - z_f = A / (r * gl_FragCoord.w), gl_FragCoord.w = 1 / w.
-    // A is >= 0 at every vertex, but a pixel the rasteriser covers (after
-    // its 1/256-pixel vertex snap) may lie a hair outside the triangle's
-    // float plane, where A extrapolates below 0 across a silhouette edge.
-    // There the segment belongs to the cell beyond that edge, whose
-    // thickness also starts at 0 on it: the mirror image, |A|, is the
-    // first-order estimate, where a clamp at 0 would lose that cell's share
-    // and a negative length would make alpha negative (the stress suite's
-    // "preint tau" cases).
-    float z_front = frame.eye_ortho.w > 0.5 ? depth_from_ndc(gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
-    float dz = abs(v_ray.z) * inv_rw;
+    float sf, sb, z_front, dz;
+    fan_segment(ndc, sf, sb, z_front, dz);
     float l = dz * length(ray);  // world units: the view is rigid
     if (NEAR_PATH && v_near_tet != PT_NO_NEAR_TET) {
         if ((MUTANT & 4u) != 0u) discard;

@@ -37,6 +37,7 @@ void main() {
         v_ray = imageLoad(thick_ray, tet_texel(t));
     } else if (NEAR_PATH) {
         const uint c = id - near_first;
+        v_ray = vec4(0.0, 0.0, 0.0, 1.0);
         near_plane_corner(c >> 2u, c & 3u);
     } else {
         gl_Position = vec4(2.0, 2.0, 0.0, 1.0);  // never drawn: the frame has no class-5 tet

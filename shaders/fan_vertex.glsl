@@ -46,6 +46,7 @@ void main() {
     const uint slot = vid & 7u;  // 0..4
     v_near_tet = PT_NO_NEAR_TET;
     if (cls == 5u) {
+        v_ray = vec4(0.0, 0.0, 0.0, 1.0);
         if (NEAR_PATH) near_plane_corner(tet, slot == 4u ? 0u : slot);  // slot 4 closes the fan on corner 0
         else gl_Position = vec4(2.0, 2.0, 0.0, 1.0);  // never drawn: the frame has no class-5 tet
         return;

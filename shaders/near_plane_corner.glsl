@@ -1,6 +1,7 @@
 // The near-plane path's vertices, shared by the fan draws' vertex stages
-// through fan_vertex_outputs.glsl, which declares the outputs v_ray and
-// v_near_tet before including this file.
+// (fan_vertex_outputs.glsl, fan_silhouette_vertex.glsl), which declare the
+// output v_near_tet before including this file and write their other
+// outputs themselves.
 // Class 5 (a vertex in front of the near plane): slot 0..3 is a corner of
 // the screen rectangle bounding the tet's part beyond the near plane, placed
 // ON the near plane; the fragment stage intersects each pixel's ray with the
@@ -34,9 +35,8 @@ void near_plane_corner(uint tet, uint slot) {
     hi = clamp(hi, vec2(-1.0), vec2(1.0));
     if (!any || hi.x <= lo.x || hi.y <= lo.y) lo = hi = vec2(2.0);  // nothing beyond the near plane
     const vec2 corner = vec2(slot == 1u || slot == 2u ? hi.x : lo.x, slot >= 2u ? hi.y : lo.y);
-    gl_Position = vec4(corner, 0.0, 1.0);
     // The fragment stage rebuilds each pixel's ray from gl_FragCoord.
-    v_ray = vec4(0.0, 0.0, 0.0, 1.0);
+    gl_Position = vec4(corner, 0.0, 1.0);
     v_near_tet = tet;
 }
 

@@ -12,6 +12,16 @@
 //   class 5 (near plane):        q0 q1 q2, q0 q2 q3           2
 // The first vertex of every triangle is T (or q0), the provoking vertex of
 // the flat near-plane tet id.
+//
+// The silhouette draw (render.draw = "silhouette",
+// shaders/fan_silhouette_vertex.glsl) writes only each tet's projected
+// outline, whose first vertex P = V + t is the tet's provoking vertex,
+// placed at its corner a and carrying its fan in screen space:
+//   class 1 (outline abc):        P b c                        1 triangle
+//   class 2 (outline acbd):       P c b, P b d                 2
+//   class 3 (outline acb):        P c b                        1
+//   class 4 (outline acd):        P c d                        1
+//   class 5:                      as above                     2
 #pragma once
 
 #include "mesh/TetMesh.hpp"
@@ -21,8 +31,8 @@
 
 namespace ptvk {
 
-// Most indices one tet can take (class 2).
-inline constexpr std::uint32_t kFanIndicesPerTet = 12;
+// Most indices one tet can take (class 2), in the fan and the silhouette.
+inline constexpr std::uint32_t kFanIndicesPerTet = 12, kSilhouetteIndicesPerTet = 6;
 
 // Writes the triangles of the tets in `order` (back to front) into `out`,
 // which holds at least kFanIndicesPerTet * order.size() entries, and returns
@@ -31,5 +41,10 @@ inline constexpr std::uint32_t kFanIndicesPerTet = 12;
 // nothing.
 std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                 std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
+
+// The same for the silhouette draw: `out` holds at least
+// kSilhouetteIndicesPerTet * order.size() entries.
+std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
+                                       std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
 
 }  // namespace ptvk

@@ -16,13 +16,16 @@ using R = RenderResource;
 // (PSI_TAIL_DEPTH in fan_common.glsl).
 static constexpr double kPsiTailDepth = 40.0;
 
-void FanPass::declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque) {
+void FanPass::declare(PassGraph& graph, const Scene& scene, bool indexed, bool silhouette, bool opaque) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
     // What the vertex stage reads: the index stream over the precomputed
-    // vertices, or the order, the classification and the mesh.
-    const std::vector<R> inputs = indexed ? std::vector<R>{R::IndexStream, R::Thick, R::Mesh, R::Frame}
-                                          : std::vector<R>{R::DrawCommand, R::Order, R::Mesh, R::Geom, R::Frame};
-    PassDecl draw{std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") + (indexed ? "_indexed" : ""),
+    // vertices (the silhouette's also the case words, in geom), or the
+    // order, the classification and the mesh.
+    std::vector<R> inputs = indexed ? std::vector<R>{R::IndexStream, R::Thick, R::Mesh, R::Frame}
+                                    : std::vector<R>{R::DrawCommand, R::Order, R::Mesh, R::Geom, R::Frame};
+    if (silhouette) inputs.push_back(R::Geom);
+    PassDecl draw{std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") +
+                      (silhouette ? "_silhouette" : indexed ? "_indexed" : ""),
                   inputs,
                   {R::Color}};
     draw.reads.push_back(R::Tf);
@@ -38,6 +41,7 @@ void FanPass::declare(PassGraph& graph, const Scene& scene, bool indexed, bool o
 Result<FanPass> FanPass::create(const PassContext& ctx) {
     FanPass p;
     p.indexed_ = ctx.uses(R::IndexStream);
+    p.silhouette_ = ctx.silhouette;
     p.preint_ = ctx.uses(R::Psi);
     p.context_ = ctx.uses(R::OpaqueDepth);
     vk::Device& dev = ctx.dev();
@@ -98,8 +102,10 @@ Result<void> FanPass::create_pipelines(const PassContext& ctx, VkPipelineLayout 
     vk::GraphicsPipelineDesc d;
     d.name = "capture_fans";
     d.layout = layout;
-    d.vertex_shader = indexed_ ? "fan_indexed_capture.vert" : "fan_capture.vert";
-    d.fragment_shader = preint_ ? "fan_preint.frag" : "fan_average.frag";
+    d.vertex_shader = silhouette_ ? "fan_silhouette_capture.vert"
+                      : indexed_  ? "fan_indexed_capture.vert"
+                                  : "fan_capture.vert";
+    d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (silhouette_ ? "_silhouette" : "") + ".frag";
     d.vertex_spec.values = {1u};  // NEAR_PATH: capture whatever the frame had
     d.fragment_spec.values = {1u};
     d.color_formats = {color_format};
@@ -154,8 +160,9 @@ Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_
     vk::GraphicsPipelineDesc d;
     d.name = variant_name(variant);
     d.layout = layout_;
-    d.vertex_shader = indexed_ ? "fan_indexed.vert" : "fan.vert";
-    d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (context_ ? "_context" : "") + ".frag";
+    d.vertex_shader = silhouette_ ? "fan_silhouette.vert" : indexed_ ? "fan_indexed.vert" : "fan.vert";
+    d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (context_ ? "_context" : "") +
+                        (silhouette_ ? "_silhouette" : "") + ".frag";
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
     // Constant 1 of the fragment stage: the stress-suite mutant bits; 2 to

@@ -4,10 +4,13 @@
 // (average colouring, or partial pre-integration with the psi table,
 // Section 4) over the colour target.
 //
-// Two draws read the sort differently (render.draw): "indexed", a plain
+// Three draws read the sort differently (render.draw): "indexed", a plain
 // index stream over the mesh vertices and the classification's thick
-// vertices; "pull", indirect draws replaying one static fan pattern whose
-// vertex stage gathers the order, the classification and the mesh.
+// vertices; "silhouette", an index stream of each tet's projected outline
+// alone, whose fragments find their piece of the fan (1 or 2 triangles a
+// tet instead of 1 to 4: fan_silhouette_vertex.glsl); "pull", indirect
+// draws replaying one static fan pattern whose vertex stage gathers the
+// order, the classification and the mesh.
 //
 // The pipeline is a variant per frame: what a frame does not need is
 // compiled out (llvmpipe runs every branch of a fragment shader under a
@@ -49,7 +52,7 @@ public:
     static constexpr double kSeriesMaxDepth = 1.0, kSeriesMaxSlope = 0.15;
 
     // Adds the fan draw (and the baseline's capture and redraw).
-    static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool opaque);
+    static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool silhouette, bool opaque);
     static Result<FanPass> create(const PassContext& ctx);
     void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const;
     void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
@@ -85,7 +88,7 @@ private:
     Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
     bool psi_tail(const SceneInputs& inputs) const;
 
-    bool indexed_ = false, preint_ = false, context_ = false;
+    bool indexed_ = false, silhouette_ = false, preint_ = false, context_ = false;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkFormat color_format_ = VK_FORMAT_UNDEFINED;
     vk::Buffer fan_indices_;  // the pulled draw's static pattern

@@ -28,7 +28,9 @@ struct PassContext {
     // The classification grid: one texel per tet, row-major.
     std::uint32_t grid_w = 1, grid_h = 1;
     glm::dvec3 origin{0.0};  // the recentring origin (PtRenderer::origin)
-    bool indexed = false;    // render.draw = "indexed" (never with the device sort)
+    // A CPU index stream draws the fans: render.draw = "indexed" or
+    // "silhouette" (never with the device sort); `silhouette` for the second.
+    bool indexed = false, silhouette = false;
 
     bool uses(RenderResource r) const { return graph.uses(r); }
     vk::Device& dev() const { return *device; }

@@ -113,7 +113,7 @@ void PtRenderer::Impl::declare(bool opaque_context) {
     // Opaque context geometry first: the fans blend over it and are cut by
     // its depth per fragment.
     if (opaque_context) ctx.graph.add(OpaquePass::declare());
-    FanPass::declare(ctx.graph, scene, ctx.indexed, opaque_context);
+    FanPass::declare(ctx.graph, scene, ctx.indexed, ctx.silhouette, opaque_context);
     for (const PassDecl& p : ctx.graph.passes()) {
         PassInfo info{p.name, {}, {}};
         for (R r : p.reads) info.reads.emplace_back(resource_name(r));
@@ -168,7 +168,8 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     ctx.tet_count = static_cast<std::uint32_t>(mesh.tet_count());
     ctx.vertex_count = static_cast<std::uint32_t>(mesh.vertex_count());
     // The device sort builds its draw commands on the device: it pulls.
-    ctx.indexed = scene.render.draw == DrawPath::Indexed && scene.render.sort != kGpuRadixSpec;
+    ctx.indexed = scene.render.draw != DrawPath::Pull && scene.render.sort != kGpuRadixSpec;
+    ctx.silhouette = ctx.indexed && scene.render.draw == DrawPath::Silhouette;
     ctx.origin = ctx.mutant.no_recentre ? glm::dvec3(0.0) : mesh.bounds().center();
     PTVK_CHECK_OK(check_limits(mesh));
     declare(context && !context->meshes.empty());
@@ -246,7 +247,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     st.draw_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
     PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
     st.total_ms = ms_since(t_frame);
-    st.draw_path = to_name(m.ctx.indexed ? DrawPath::Indexed : DrawPath::Pull);
+    st.draw_path = to_name(m.ctx.silhouette ? DrawPath::Silhouette : m.ctx.indexed ? DrawPath::Indexed : DrawPath::Pull);
     m.color_valid = true;
     return st;
 }

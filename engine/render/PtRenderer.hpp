@@ -43,7 +43,7 @@ struct FrameStats {
     // run of the TF).
     std::array<std::uint32_t, 8> per_class{};
     std::string sorter;
-    std::string draw_path;  // "indexed" or "pull" (render.draw; gpu-radix always pulls)
+    std::string draw_path;  // "indexed", "silhouette" or "pull" (render.draw; gpu-radix always pulls)
     std::string draw_variant;  // the fan pipeline the frame drew with (FanPass::variant_name)
 };
 

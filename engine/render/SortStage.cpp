@@ -37,6 +37,7 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
     const std::uint32_t n = ctx.tet_count;
     const VkDeviceSize texels = VkDeviceSize(ctx.grid_w) * ctx.grid_h;
     s->indexed_ = ctx.uses(R::IndexStream);
+    s->silhouette_ = ctx.silhouette;
     s->tets_ = tets;
     if (ctx.uses(R::RadixBuffers)) {
         GpuRadixOptions go;
@@ -58,7 +59,8 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
     if (s->indexed_) {
         PTVK_TRY(s->case_words_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                     vk::MemoryUse::Readback, "sort"));
-        PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(n) * kFanIndicesPerTet * 4,
+        const std::uint32_t per_tet = s->silhouette_ ? kSilhouetteIndicesPerTet : kFanIndicesPerTet;
+        PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(n) * per_tet * 4,
                                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
         s->case_host_.resize(n);
     } else {
@@ -174,11 +176,12 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     t0 = Clock::now();
     FanDrawList list;
     if (indexed_) {
-        // The frame's triangles in draw order (FanIndexStream.hpp).
+        // The frame's triangles (or outlines) in draw order (FanIndexStream.hpp).
         auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
         list.indexed = true;
         list.index_stream = index_stream_;
-        list.index_count = write_fan_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
+        list.index_count = (silhouette_ ? write_silhouette_indices : write_fan_indices)(
+            order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
         index_stream_.flush();
     } else {
         if (!order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);

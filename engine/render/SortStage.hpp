@@ -75,7 +75,7 @@ private:
     GpuRadixSorter* gpu_sorter_ = nullptr;  // sorter_, when it is the device sort
     VkCommandBuffer cmd_sort_ = VK_NULL_HANDLE;
     vk::Fence fence_;
-    bool indexed_ = false;
+    bool indexed_ = false, silhouette_ = false;
     vk::Buffer key_readback_, case_words_, index_stream_, order_, commands_;
     std::span<const Tet> tets_;
     std::vector<float> keys_host_;

@@ -83,12 +83,15 @@ const char* colouring_name(Colouring c);
 enum class FramebufferFormat { Rgba32f, Rgba16f };
 // How the fan draw gets its vertices (engine/render/PtRenderer.hpp):
 // "indexed" draws an index stream the CPU writes after the sort over
-// vertices the classification precomputes (about 115 device B/tet);
-// "pull" rebuilds every fan vertex in the vertex stage from the sorted
-// order (the lean path, under 64 B/tet). The device sort (gpu-radix)
-// always pulls.
-enum class DrawPath { Indexed, Pull };
-// The scene-file spelling, "indexed" or "pull": to_name (SceneNames.hpp).
+// vertices the classification precomputes (about 145 device B/tet);
+// "silhouette" draws the same way but only each tet's projected outline
+// (1 or 2 triangles instead of 1 to 4), its fragments finding their piece
+// of the fan themselves (shaders/fan_silhouette_vertex.glsl); "pull"
+// rebuilds every fan vertex in the vertex stage from the sorted order (the
+// lean path, under 64 B/tet). The device sort (gpu-radix) always pulls.
+enum class DrawPath { Silhouette, Indexed, Pull };
+// The scene-file spelling, "silhouette", "indexed" or "pull": to_name
+// (SceneNames.hpp).
 const char* draw_path_name(DrawPath d);
 
 struct RenderOptions {

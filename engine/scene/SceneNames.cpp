@@ -24,7 +24,8 @@ constexpr std::array<EnumName<FramebufferFormat>, 2> k_framebuffer{{
     {FramebufferFormat::Rgba32f, "rgba32f"},
     {FramebufferFormat::Rgba16f, "rgba16f"},
 }};
-constexpr std::array<EnumName<DrawPath>, 2> k_draw{{
+constexpr std::array<EnumName<DrawPath>, 3> k_draw{{
+    {DrawPath::Silhouette, "silhouette"},
     {DrawPath::Indexed, "indexed"},
     {DrawPath::Pull, "pull"},
 }};

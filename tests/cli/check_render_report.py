@@ -30,7 +30,7 @@ def check_frame(f, where):
     # out, which are counted as transparent.
     assert drawn <= f["classified"] <= tets and f["classified"] >= tets - c["transparent"], \
         f"{where}: classified {f['classified']} of {tets} ({c['transparent']} transparent, {drawn} drawn)"
-    assert f["sorter"] and f["draw_path"] in ("indexed", "pull"), f"{where}: sorter {f['sorter']!r}, draw {f['draw_path']!r}"
+    assert f["sorter"] and f["draw_path"] in ("indexed", "silhouette", "pull"), f"{where}: sorter {f['sorter']!r}, draw {f['draw_path']!r}"
     ms = f["ms"]
     assert set(STAGES) <= set(ms), f"{where}: stages {sorted(ms)} lack {sorted(set(STAGES) - set(ms))}"
     for k in STAGES:

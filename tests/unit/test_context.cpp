@@ -66,12 +66,15 @@ Result<ContextRender> render_with_context(vk::Device& device, const TetMesh& mes
 
 // The quad lies at z = 0.3, inside the upper layer of tets of the slab (z
 // in [0, 0.5]), over x < 0: tets are cut per fragment, not culled. Per
-// pixel ray: 0.2 of volume in front of the quad, then the quad.
+// pixel ray: 0.2 of volume in front of the quad, then the quad. Both index
+// stream draws: the silhouette's fragments find the front depth themselves.
 TEST_F(VkTest, OpaqueQuadCutsTheSlabAtItsDepth) {
     const TetMesh mesh = test_slab();
+    for (DrawPath d : {DrawPath::Indexed, DrawPath::Silhouette})
     for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
         Scene s = slab_scene("quad_half.gltf");
         s.render.colouring = c;
+        s.render.draw = d;
         auto got = render_with_context(*device, mesh, s);
         ASSERT_TRUE(got.ok()) << got.error().message;
         const double tau = 2.0;
@@ -104,7 +107,7 @@ TEST_F(VkTest, OpaqueQuadCutsTheSlabAtItsDepth) {
             }
         EXPECT_GT(covered, 1000);
         EXPECT_GT(open, 1000);
-        EXPECT_LT(worst, 1e-4) << (c == Colouring::Average ? "average" : "preintegrated");
+        EXPECT_LT(worst, 1e-4) << (c == Colouring::Average ? "average, " : "preintegrated, ") << draw_path_name(d);
     }
 }
 

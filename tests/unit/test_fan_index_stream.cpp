@@ -1,6 +1,8 @@
 // The indexed fan draw's index stream (engine/pt/FanIndexStream.hpp): the
 // paper's fans per class with no degenerate triangle, in draw order, over
-// the vertex ids of shaders/fan_indexed_vertex.glsl.
+// the vertex ids of shaders/fan_indexed_vertex.glsl; and the silhouette
+// draw's, each tet's outline from its provoking vertex
+// (shaders/fan_silhouette_vertex.glsl).
 #include "pt/FanIndexStream.hpp"
 
 #include "ptvk_shared.h"
@@ -41,6 +43,36 @@ TEST(FanIndexStream, EveryClassGetsItsFanInDrawOrder) {
         V + 2, 31, 33, V + 2, 33, 30};
     EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
     EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
+}
+
+TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
+    const std::vector<Tet> tets = {{10, 11, 12, 13}, {20, 21, 22, 23}, {30, 31, 32, 33}, {40, 41, 42, 43},
+                                   {50, 51, 52, 53}};
+    const std::uint32_t V = 100, T = 5;
+    const std::vector<std::uint32_t> words = {word(1, 0, 1, 2, 3), word(2, 3, 2, 1, 0), word(3, 1, 0, 3, 2),
+                                              word(4, 2, 3, 0, 1), 5u};
+    const std::vector<std::uint32_t> order = {4, 1, 0, 3, 2};
+    std::vector<std::uint32_t> out(order.size() * kSilhouetteIndicesPerTet, 0xdeadbeef);
+    const std::uint32_t n = write_silhouette_indices(order, words.data(), tets, V, out.data());
+    // 2 + 2 + 1 + 1 + 1 triangles; the first vertex of each is the tet's
+    // provoking vertex V + t (it stands at corner a).
+    ASSERT_EQ(n, 3u * 7u);
+    const std::vector<std::uint32_t> want = {
+        // tet 4, near plane: corners V + T + 16 ..
+        V + T + 16, V + T + 17, V + T + 18, V + T + 16, V + T + 18, V + T + 19,
+        // tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): outline a c b d as a c b, a b d
+        V + 1, 21, 22, V + 1, 22, 20,
+        // tet 0, class 1, (a, b, c) = (10, 11, 12): a b c
+        V + 0, 11, 12,
+        // tet 3, class 4, (a, c, d) = (42, 40, 41): a c d
+        V + 3, 40, 41,
+        // tet 2, class 3, (a, b, c) = (31, 30, 33): a c b
+        V + 2, 33, 30};
+    EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
+    EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
+    std::uint32_t one = 7;
+    EXPECT_EQ(write_silhouette_indices({}, words.data(), tets, V, &one), 0u);
+    EXPECT_EQ(one, 7u);
 }
 
 TEST(FanIndexStream, EmptyOrderWritesNothing) {

@@ -1,13 +1,16 @@
-// The two fan draws (render.draw): "indexed" (the CPU writes the frame's
+// The three fan draws (render.draw): "indexed" (the CPU writes the frame's
 // index stream over vertices the classification precomputes) and "pull"
 // (every fan vertex rebuilt in the vertex stage) draw the same triangles
-// with the same interpolants, so their images agree to float rounding and
-// both sit at the same distance from the exact reference.
+// with the same interpolants; "silhouette" draws each tet's outline and
+// its fragments interpolate the same fan themselves. So their images agree
+// to float rounding and all sit at the same distance from the exact
+// reference.
 #include "VkTestSupport.hpp"
 
 #include "mesh/Generators.hpp"
 #include "reference/ReferenceRenderer.hpp"
 #include "image/ImageIo.hpp"
+#include "pt/FanIndexStream.hpp"
 
 #include <algorithm>
 
@@ -27,6 +30,12 @@ TetMesh blob_grid() {
     return generate_grid(g);
 }
 
+double max_abs_diff(const std::vector<float>& a, const std::vector<float>& b) {
+    double m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(double(a[i]) - double(b[i])));
+    return m;
+}
+
 double rmse(const std::vector<float>& a, const std::vector<float>& b) {
     double e = 0;
     for (std::size_t i = 0; i < a.size(); ++i) e += double(a[i] - b[i]) * double(a[i] - b[i]);
@@ -39,42 +48,63 @@ struct PathCase {
     const char* name;
 };
 
-TEST_F(VkTest, IndexedAndPulledFansDrawTheSameImage) {
+TEST_F(VkTest, EveryFanDrawDrawsTheSameImage) {
     const TetMesh mesh = blob_grid();
     for (const PathCase& c : {PathCase{Colouring::Average, Projection::Perspective, "average, perspective"},
                               PathCase{Colouring::Preintegrated, Projection::Perspective, "preint, perspective"},
-                              PathCase{Colouring::Preintegrated, Projection::Orthographic, "preint, ortho"}}) {
+                              PathCase{Colouring::Preintegrated, Projection::Orthographic, "preint, ortho"},
+                              PathCase{Colouring::Average, Projection::Orthographic, "average, ortho"}}) {
         Scene s = basic_scene(64, 64, c.colouring);
         s.camera.projection = c.projection;
         s.tf.points = {{0.0, {0.1, 0.3, 1.0}, 0.5}, {0.6, {1.0, 0.8, 0.2}, 3.0}, {1.0, {1.0, 0.1, 0.1}, 6.0}};
         s.render.draw = DrawPath::Pull;
         auto pull = render_scene_once(*device, mesh, s);
         ASSERT_TRUE(pull.ok()) << pull.error().message;
-        s.render.draw = DrawPath::Indexed;
-        auto indexed = render_scene_once(*device, mesh, s);
-        ASSERT_TRUE(indexed.ok()) << indexed.error().message;
         EXPECT_EQ(pull->stats.draw_path, "pull");
-        EXPECT_EQ(indexed->stats.draw_path, "indexed");
-        EXPECT_EQ(indexed->stats.per_class, pull->stats.per_class) << c.name;
-        EXPECT_EQ(indexed->stats.visible, pull->stats.visible) << c.name;
-        // Rounding only: the thick vertex is formed in the classification
-        // instead of the vertex stage (another order of the same sums).
-        EXPECT_LT(rmse(indexed->pixels, pull->pixels), 2e-6) << c.name;
-        // And the same error against the exact reference.
         ReferenceOptions opt;
         opt.width = s.image.width;
         opt.height = s.image.height;
         opt.progress = false;
-        auto ref = render_reference(mesh, s.tf.resolved_for(mesh.scalar_range()), indexed->cam, mesh.bounds().center(), opt);
+        auto ref = render_reference(mesh, s.tf.resolved_for(mesh.scalar_range()), pull->cam, mesh.bounds().center(), opt);
         ASSERT_TRUE(ref.ok()) << ref.error().message;
-        const double e_pull = rmse(pull->pixels, ref->pixels), e_indexed = rmse(indexed->pixels, ref->pixels);
+        const double e_pull = rmse(pull->pixels, ref->pixels);
         EXPECT_GT(e_pull, 0.0);
-        EXPECT_NEAR(e_indexed, e_pull, 1e-6) << c.name;
+        for (DrawPath d : {DrawPath::Indexed, DrawPath::Silhouette}) {
+            s.render.draw = d;
+            auto other = render_scene_once(*device, mesh, s);
+            ASSERT_TRUE(other.ok()) << other.error().message;
+            const std::string what = std::string(c.name) + ", " + draw_path_name(d);
+            EXPECT_EQ(other->stats.draw_path, draw_path_name(d));
+            EXPECT_EQ(other->stats.per_class, pull->stats.per_class) << what;
+            EXPECT_EQ(other->stats.visible, pull->stats.visible) << what;
+            if (d == DrawPath::Indexed) {
+                // Rounding only: the thick vertex is formed in the
+                // classification instead of the vertex stage (another
+                // order of the same sums).
+                EXPECT_LT(rmse(other->pixels, pull->pixels), 2e-6) << what;
+                EXPECT_LT(max_abs_diff(other->pixels, pull->pixels), 1e-4) << what;
+            } else {
+                // The silhouette's fragments interpolate the fan from float
+                // barycentrics, where the rasteriser snaps the fan's
+                // vertices to 1/256 pixel (a thick vertex within a snap of
+                // an outline edge folds the fan's triangle there): a few
+                // pixels move by up to ~5e-4, in either direction from the
+                // reference (measured: 3 to 10 of 4096 pixels here).
+                EXPECT_LT(rmse(other->pixels, pull->pixels), 2e-5) << what;
+                std::size_t moved = 0;
+                for (std::size_t i = 0; i < other->pixels.size(); ++i)
+                    moved += std::abs(other->pixels[i] - pull->pixels[i]) > 1e-4f;
+                EXPECT_LT(moved, other->pixels.size() / 200) << what;
+                EXPECT_LT(max_abs_diff(other->pixels, pull->pixels), 2e-3) << what;
+            }
+            // And the same error against the exact reference.
+            EXPECT_NEAR(rmse(other->pixels, ref->pixels), e_pull, 1e-6) << what;
+        }
     }
 }
 
 // A camera inside the mesh: near-plane (class 5) tets go through the
-// indexed draw's corner ids and ray-cast per fragment, as in the pulled one.
+// index streams' corner ids and ray-cast per fragment, as in the pulled draw.
 TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
     const TetMesh mesh = blob_grid();
     Scene s = basic_scene(48, 48, Colouring::Preintegrated);
@@ -84,29 +114,47 @@ TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
     s.render.draw = DrawPath::Pull;
     auto pull = render_scene_once(*device, mesh, s);
     ASSERT_TRUE(pull.ok()) << pull.error().message;
-    s.render.draw = DrawPath::Indexed;
-    auto indexed = render_scene_once(*device, mesh, s);
-    ASSERT_TRUE(indexed.ok()) << indexed.error().message;
-    ASSERT_GT(indexed->stats.per_class[5], 0u) << "the camera must sit inside the mesh";
-    EXPECT_EQ(indexed->stats.per_class, pull->stats.per_class);
-    EXPECT_LT(rmse(indexed->pixels, pull->pixels), 2e-6);
+    for (DrawPath d : {DrawPath::Indexed, DrawPath::Silhouette}) {
+        s.render.draw = d;
+        auto other = render_scene_once(*device, mesh, s);
+        ASSERT_TRUE(other.ok()) << other.error().message;
+        ASSERT_GT(other->stats.per_class[5], 0u) << "the camera must sit inside the mesh";
+        EXPECT_EQ(other->stats.per_class, pull->stats.per_class) << draw_path_name(d);
+        EXPECT_LT(rmse(other->pixels, pull->pixels), 2e-6) << draw_path_name(d);
+    }
 }
 
 // The indexed draw is the default; the pulled one builds neither the index
-// stream nor the thick vertices, the indexed one no order buffer or static
-// fan pattern.
+// stream nor the thick vertices, the two index-stream draws no order
+// buffer or static fan pattern, and the silhouette's index stream holds
+// half the indices.
 TEST_F(VkTest, EachFanDrawCreatesOnlyItsOwnResources) {
     const TetMesh mesh = blob_grid();
     Scene s = basic_scene(16, 16, Colouring::Average);
     EXPECT_EQ(s.render.draw, DrawPath::Indexed);
-    auto indexed = PtRenderer::create(*device, mesh, s);
-    ASSERT_TRUE(indexed.ok()) << indexed.error().message;
     auto has = [](const std::vector<std::string>& names, const char* n) {
         return std::find(names.begin(), names.end(), n) != names.end();
     };
-    const auto ri = (*indexed)->resource_names();
-    EXPECT_TRUE(has(ri, "index_stream") && has(ri, "thick") && has(ri, "case_words"));
-    EXPECT_FALSE(has(ri, "order") || has(ri, "draw_command"));
+    auto device_bytes = [&] {
+        std::uint64_t total = 0;
+        for (const auto& [purpose, bytes] : device->memory().bytes_by_purpose()) total += bytes;
+        return total;
+    };
+    std::uint64_t bytes[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        s.render.draw = i == 0 ? DrawPath::Silhouette : DrawPath::Indexed;
+        auto r = PtRenderer::create(*device, mesh, s);
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        bytes[i] = device_bytes();
+        const auto names = (*r)->resource_names();
+        EXPECT_TRUE(has(names, "index_stream") && has(names, "thick") && has(names, "case_words"));
+        EXPECT_FALSE(has(names, "order") || has(names, "draw_command"));
+    }
+    // 6 indices a tet at most instead of 12, 4 bytes each (allocations
+    // round up to their alignment).
+    const double saved = double(bytes[1]) - double(bytes[0]);
+    const double want = 4.0 * (kFanIndicesPerTet - kSilhouetteIndicesPerTet) * double(mesh.tet_count());
+    EXPECT_NEAR(saved, want, 0.02 * want);
     s.render.draw = DrawPath::Pull;
     auto pull = PtRenderer::create(*device, mesh, s);
     ASSERT_TRUE(pull.ok()) << pull.error().message;

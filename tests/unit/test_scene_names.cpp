@@ -98,7 +98,7 @@ TEST(SceneNames, AWrongNameListsTheTableInOrder) {
     } cases[] = {
         {"render.colouring=fancy", "t.json: $.render.colouring: must be one of average, preintegrated, got 'fancy'"},
         {"render.framebuffer=rgb8", "t.json: $.render.framebuffer: must be one of rgba32f, rgba16f, got 'rgb8'"},
-        {"render.draw=push", "t.json: $.render.draw: must be one of indexed, pull, got 'push'"},
+        {"render.draw=push", "t.json: $.render.draw: must be one of silhouette, indexed, pull, got 'push'"},
         {"camera.projection=fisheye",
          "t.json: $.camera.projection: must be one of perspective, orthographic, got 'fisheye'"},
         {"mesh.non_finite=keep", "t.json: $.mesh.non_finite: must be one of error, drop, got 'keep'"},

@@ -177,8 +177,8 @@ TEST_F(VkTest, CullingAGridChangesNoPixel) {
         DrawPath draw;
         const char* sort;
     };
-    for (const Config cfg : {Config{DrawPath::Indexed, "radix"}, Config{DrawPath::Pull, "radix"},
-                             Config{DrawPath::Pull, "gpu-radix"}})
+    for (const Config cfg : {Config{DrawPath::Silhouette, "radix"}, Config{DrawPath::Indexed, "radix"},
+                             Config{DrawPath::Pull, "radix"}, Config{DrawPath::Pull, "gpu-radix"}})
         for (Colouring c : {Colouring::Average, Colouring::Preintegrated}) {
             Scene s = basic_scene(64, 64, c);
             s.render.draw = cfg.draw;
@@ -202,7 +202,7 @@ TEST_F(VkTest, CullingWithTheEyeInsideChangesNoPixel) {
     g.cells = {12, 11, 10};
     g.field = GeneratorField::Blobs;
     const TetMesh mesh = generate_grid(g);
-    for (DrawPath d : {DrawPath::Indexed, DrawPath::Pull}) {
+    for (DrawPath d : {DrawPath::Silhouette, DrawPath::Indexed, DrawPath::Pull}) {
         Scene s = basic_scene(64, 64, Colouring::Preintegrated);
         s.render.draw = d;
         // The eye at the most opaque vertex (the peak of a blob), so the

@@ -1,0 +1,106 @@
+// The silhouette draw's vertex stage (render.draw = "silhouette"). The fan
+// of a tet (Section 3.3, Figure 3) has 1 to 4 triangles around its thick
+// vertex T; together they cover exactly the tet's projected outline, which
+// takes fewer triangles: 1 for classes 1, 3 and 4, 2 for class 2
+// (FanIndexStream.hpp, write_silhouette_indices). On llvmpipe the draw's
+// front end (vertex fetch, clipping, triangle setup) is single-threaded and
+// each triangle shades its own partly covered 4x4 blocks, so half the
+// triangles, each twice as large, is most of the draw's cost.
+//
+// The fragment stage then finds which piece of the fan its pixel lies in
+// and interpolates the fan's interpolants over that piece itself
+// (fan_common.glsl, silhouette_segment): the same piecewise-linear
+// functions the rasteriser interpolates over the fan, so the image is the
+// fan's to float rounding. It needs the fan in screen space, which one
+// vertex per tet carries as flat outputs (fan_silhouette_interface.glsl):
+//   id < V                  mesh vertex id (an outline corner; no flats)
+//   V <= id < V + T         tet id - V: placed at its corner a (class 4:
+//                           at T, as the fan's one triangle T c d), the
+//                           first vertex of each of its triangles (the
+//                           provoking vertex), with the tet's fan as flats
+//   V + T <= id             corner (id - V - T) % 4 of near-plane tet
+//                           (id - V - T) / 4 (near_plane_corner.glsl).
+// The outline corners, per class ((a, b, c, d) the case's permutation):
+// class 1 a b c a (3 pieces), class 2 a c b d (4), class 3 a c b (2, T on
+// ab), class 4 c d (1) - fan_vertex.glsl's slots 1 to 4.
+#extension GL_GOOGLE_include_directive : require
+#include "pt_common.glsl"
+
+layout(set = 0, binding = BIND_GEOM, rgba32f) readonly uniform image2D geom_image;
+layout(set = 0, binding = BIND_THICK, rgba32f) readonly uniform image2D thick_clip;
+layout(set = 0, binding = BIND_THICK_RAY, rgba32f) readonly uniform image2D thick_ray;
+
+#define PT_SILHOUETTE_IO flat out
+#include "fan_silhouette_interface.glsl"
+layout(constant_id = 0) const bool NEAR_PATH = false;  // see fan_common.glsl
+#if PT_CAPTURE
+// Raster-only baseline (benchmarks): every vertex id's clip position.
+layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 captured[]; };
+#endif
+
+#include "near_plane_corner.glsl"
+
+float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
+
+// h of a clip position (fan_silhouette_interface.glsl).
+float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1.0 / clip.w; }
+
+void main() {
+    const uint id = uint(gl_VertexIndex);
+    const uint thin = frame.vertex_count, near_first = frame.vertex_count + frame.tet_count;
+    v_near_tet = PT_NO_NEAR_TET;
+    v_thick = v_thick_ray = v_inv_area = vec4(0.0);
+    for (int k = 0; k < 4; ++k) v_corner[k] = vec4(0.0);
+    if (id >= near_first) {
+        if (NEAR_PATH) near_plane_corner((id - near_first) >> 2u, (id - near_first) & 3u);
+        else gl_Position = vec4(2.0, 2.0, 0.0, 1.0);  // never drawn: the frame has no class-5 tet
+    } else {
+        const bool per_tet = id >= thin;
+        const uint t = per_tet ? id - thin : 0u;
+        const uint word = floatBitsToUint(imageLoad(geom_image, tet_texel(t)).w);
+        const uvec4 ids = tets[t];
+        // One statement places a mesh vertex and a tet's corner a, so the
+        // two clip positions are the same bits and neighbouring outlines
+        // meet without cracks.
+        gl_Position = frame.view_proj * vec4(vertex_position(per_tet ? ids[case_vertex(word, 0u)] : id), 1.0);
+        if (per_tet) {
+            const ivec2 texel = tet_texel(t);
+            const vec4 tc = imageLoad(thick_clip, texel), tr = imageLoad(thick_ray, texel);
+            const vec2 T = tc.xy / tc.w;
+            const uint cls = clamp(case_class(word), 1u, 4u);
+            // Class 4 (a and b on one pixel point, within the zero test):
+            // the fan's one triangle T c d, T at the front of the two.
+            if (cls == 4u) gl_Position = tc;
+            // Outline corner k is case vertex (packed >> 2k) & 3: a b c a,
+            // a c b d, a c b b, c d d d.
+            const uint packed = uvec4(0x24u, 0xD8u, 0x58u, 0xFEu)[cls - 1u];
+            const uint pieces = uvec4(3u, 4u, 2u, 1u)[cls - 1u];
+            v_thick = vec4(T, corner_h(tc), tr.x);
+            v_thick_ray = vec4(tr.yzw, float(pieces));
+            vec2 d[4];
+            for (int k = 0; k < 4; ++k) {
+                const vec4 V = vertices[ids[case_vertex(word, (packed >> (2u * uint(k))) & 3u)]];
+                const vec4 c = frame.view_proj * vec4(V.xyz, 1.0);
+                d[k] = c.xy / c.w - T;
+                v_corner[k] = vec4(d[k], corner_h(c), V.w);
+            }
+            // A piece whose area is within rounding of 0 (its two spokes on
+            // one line: T at a corner, or a sliver) holds no pixel; its
+            // inverse area would overflow the barycentrics.
+            for (int k = 0; k < 4; ++k) {
+                const vec2 u = d[k], v = d[(k + 1) & 3];
+                const float area = cross2(u, v);
+                const bool sliver = abs(area) <= 8.0 * PT_FLOAT_EPS * sqrt(dot(u, u) * dot(v, v));
+                v_inv_area[k] = uint(k) < pieces && !sliver ? 1.0 / area : 0.0;
+            }
+        }
+        // The rasteriser clips at the far plane by the silhouette's own
+        // depth, which is not the front surface's: depth goes to the far
+        // plane at most, and the fragment stage cuts at the far plane
+        // (FAR_CUT, which every frame whose far plane cuts the mesh has).
+        gl_Position.z = min(gl_Position.z, gl_Position.w);
+    }
+#if PT_CAPTURE
+    captured[id] = gl_Position;
+#endif
+}
