@@ -4,43 +4,16 @@
 
 namespace ptvk {
 
-std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
-                                std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    namespace sh = shared;
-    const auto tet_count = static_cast<std::uint32_t>(tets.size());
-    std::uint32_t* const begin = out;
-    for (const std::uint32_t t : order) {
-        const std::uint32_t word = case_words[t];
-        const std::uint32_t cls = word & sh::PT_CLASS_MASK;
-        const std::uint32_t T = vertex_count + t;
-        if (cls == 5) {
-            const std::uint32_t q = vertex_count + tet_count + 4 * t;
-            const std::uint32_t tri[6] = {q, q + 1, q + 2, q, q + 2, q + 3};
-            for (std::uint32_t i : tri) *out++ = i;
-            continue;
-        }
-        const Tet& ids = tets[t];
-        auto vertex = [&](std::uint32_t k) { return ids[(word >> (sh::PT_ORDER_SHIFT + 2 * k)) & 3u]; };
-        const std::uint32_t a = vertex(0), b = vertex(1), c = vertex(2), d = vertex(3);
-        auto tri = [&](std::uint32_t u, std::uint32_t v) {
-            out[0] = T;
-            out[1] = u;
-            out[2] = v;
-            out += 3;
-        };
-        switch (cls) {
-        case 1: tri(a, b); tri(b, c); tri(c, a); break;
-        case 2: tri(a, c); tri(c, b); tri(b, d); tri(d, a); break;
-        case 3: tri(a, c); tri(c, b); break;
-        case 4: tri(c, d); break;
-        default: break;
-        }
-    }
-    return static_cast<std::uint32_t>(out - begin);
-}
+namespace {
 
-std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
-                                       std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
+// Visits `order`: a near-plane tet writes its two corner triangles, a tet
+// of class 1 to 4 what `per_class(cls, T, a, b, c, d, tri)` writes with
+// tri(u, v) = the triangle (T, u, v), T = V + t (the thick or provoking
+// vertex); (a, b, c, d) are the case's permutation of its vertices.
+template <class PerClass>
+std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
+                            std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out,
+                            PerClass per_class) {
     namespace sh = shared;
     const auto tet_count = static_cast<std::uint32_t>(tets.size());
     std::uint32_t* const begin = out;
@@ -56,21 +29,47 @@ std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, con
         if (cls < 1 || cls > 4) continue;
         const Tet& ids = tets[t];
         auto vertex = [&](std::uint32_t k) { return ids[(word >> (sh::PT_ORDER_SHIFT + 2 * k)) & 3u]; };
-        const std::uint32_t P = vertex_count + t, b = vertex(1), c = vertex(2), d = vertex(3);
+        const std::uint32_t T = vertex_count + t;
         auto tri = [&](std::uint32_t u, std::uint32_t v) {
-            out[0] = P;
+            out[0] = T;
             out[1] = u;
             out[2] = v;
             out += 3;
         };
-        switch (cls) {
-        case 1: tri(b, c); break;
-        case 2: tri(c, b); tri(b, d); break;
-        case 3: tri(c, b); break;
-        default: tri(c, d); break;  // class 4
-        }
+        per_class(cls, vertex(0), vertex(1), vertex(2), vertex(3), tri);
     }
     return static_cast<std::uint32_t>(out - begin);
+}
+
+}  // namespace
+
+std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
+                                std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
+    return write_indices(order, case_words, tets, vertex_count, out,
+                         [](std::uint32_t cls, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                            auto& tri) {
+                             switch (cls) {
+                             case 1: tri(a, b); tri(b, c); tri(c, a); break;
+                             case 2: tri(a, c); tri(c, b); tri(b, d); tri(d, a); break;
+                             case 3: tri(a, c); tri(c, b); break;
+                             default: tri(c, d); break;  // class 4
+                             }
+                         });
+}
+
+std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
+                                       std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
+    // The first vertex V + t is the provoking vertex at corner a (class 4: T).
+    return write_indices(order, case_words, tets, vertex_count, out,
+                         [](std::uint32_t cls, std::uint32_t, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                            auto& tri) {
+                             switch (cls) {
+                             case 1: tri(b, c); break;
+                             case 2: tri(c, b); tri(b, d); break;
+                             case 3: tri(c, b); break;
+                             default: tri(c, d); break;  // class 4
+                             }
+                         });
 }
 
 }  // namespace ptvk
