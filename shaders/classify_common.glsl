@@ -81,6 +81,11 @@ bool tet_is_transparent(vec4 S) {
 }
 
 float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
+
+// Element k (0..3) of four values by selects: a local array indexed by a
+// per-lane value is a gather lane by lane on llvmpipe.
+vec4 pick(vec4 v0, vec4 v1, vec4 v2, vec4 v3, uint k) { return k < 2u ? (k == 0u ? v0 : v1) : (k == 2u ? v2 : v3); }
+float pick(vec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? v.z : v.w); }
 int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); }
 
 
@@ -152,10 +157,20 @@ void main() {
             // (as fan_vertex.glsl does for the fan slots).
             const uvec4 perm = uvec4(case_vertex(word, 0u), case_vertex(word, 1u), case_vertex(word, 2u),
                                      case_vertex(word, 3u));
-            const vec2 pa = p[perm.x], pb = p[perm.y], pc = p[perm.z], pd = p[perm.w];
-            const vec3 A = P[perm.x], B = P[perm.y], C = P[perm.z], D = P[perm.w];
-            const vec4 Sp = vec4(S[perm.x], S[perm.y], S[perm.z], S[perm.w]);
-            const vec4 iw = vec4(1.0 / clip[perm.x].w, 1.0 / clip[perm.y].w, 1.0 / clip[perm.z].w, 1.0 / clip[perm.w].w);
+            // Each vertex as (x, y, z, s) and (p.x, p.y, w, 1 / w).
+            vec4 Q[4], R[4];
+            for (int i = 0; i < 4; ++i) {
+                Q[i] = vec4(P[i], S[i]);
+                R[i] = vec4(p[i], clip[i].w, 1.0 / clip[i].w);
+            }
+            const vec4 qa = pick(Q[0], Q[1], Q[2], Q[3], perm.x), qb = pick(Q[0], Q[1], Q[2], Q[3], perm.y);
+            const vec4 qc = pick(Q[0], Q[1], Q[2], Q[3], perm.z), qd = pick(Q[0], Q[1], Q[2], Q[3], perm.w);
+            const vec4 ra = pick(R[0], R[1], R[2], R[3], perm.x), rb = pick(R[0], R[1], R[2], R[3], perm.y);
+            const vec4 rc = pick(R[0], R[1], R[2], R[3], perm.z), rd = pick(R[0], R[1], R[2], R[3], perm.w);
+            const vec2 pa = ra.xy, pb = rb.xy, pc = rc.xy, pd = rd.xy;
+            const vec3 A = qa.xyz, B = qb.xyz, C = qc.xyz, D = qd.xyz;
+            const vec4 Sp = vec4(qa.w, qb.w, qc.w, qd.w);
+            const vec4 iw = vec4(ra.w, rb.w, rc.w, rd.w);
             // Screen-space parameters, two ratios over one denominator:
             //   class 1, d inside triangle abc: the barycentrics of d,
             //     la = [bd x cd] / [ba x ca], lb = [cd x ad] / [ba x ca];
@@ -185,7 +200,7 @@ void main() {
             wabc /= (wabc.x + wabc.y + wabc.z);
             if (c3) {
                 const vec4 f = vec4(cr.w, -cr.z, cr.y, -cr.x);
-                const float num = f[perm.y] * clip[perm.x].w, den3 = num + f[perm.x] * clip[perm.y].w;
+                const float num = pick(f, perm.y) * ra.z, den3 = num + pick(f, perm.x) * rb.z;
                 const float t = den3 != 0.0 ? clamp(num / den3, 0.0, 1.0) : 0.5;
                 wabc = vec3(1.0 - t, t, 0.0);
             }
