@@ -1,14 +1,17 @@
-// `ptvk stress [--filter TEXT] [-o results.json]`: runs the numerical
-// stability suite (engine/stress) and prints one row per case, the case's
-// error and its mutant's side by side. Exits non-zero when any case fails,
+// `ptvk stress [--filter TEXT] [--draw NAME] [-o results.json]`: runs the
+// numerical stability suite (engine/stress) and prints one row per case, the
+// case's error and its mutant's side by side. --draw runs every case through
+// that fan draw (render.draw) instead of the default. Exits non-zero when any case fails,
 // a mutant that passes its case's checks included.
 #include "app/Cli.hpp"
+#include "scene/SceneNames.hpp"
 #include "stress/StressRunner.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 namespace ptvk::app {
 
@@ -58,6 +61,12 @@ nlohmann::json result_json(const StressResult& r) {
 
 Result<int> run_stress(const CommonArgs& a) {
     const std::string filter = extra_value(a, "--filter");
+    const std::string draw_name = extra_value(a, "--draw");
+    std::optional<DrawPath> draw;
+    if (!draw_name.empty()) {
+        draw = from_name<DrawPath>(draw_name);
+        if (!draw) return Error{"--draw: must be one of " + name_list<DrawPath>() + ", got '" + draw_name + "'"};
+    }
     PTVK_TRY(auto device, vk::Device::create(device_options(a)));
     std::vector<StressResult> results;
     std::printf("| group | case | tets | max err | RMSE | bound | mutant | mutant err | result | why this bound |\n");
@@ -66,7 +75,9 @@ Result<int> run_stress(const CommonArgs& a) {
     int failures = 0;
     for (const stress::StressCase& c : stress::stress_cases()) {
         if (!filter.empty() && (c.group + " " + c.name).find(filter) == std::string::npos) continue;
-        auto run = stress::run_stress_case(*device, c);
+        stress::StressCase drawn = c;
+        if (draw) drawn.scene.render.draw = *draw;
+        auto run = stress::run_stress_case(*device, drawn);
         if (!run) return Error{"stress case '" + c.name + "': " + run.error().message};
         StressResult r = std::move(*run);
         failures += r.pass() ? 0 : 1;
@@ -101,8 +112,10 @@ Result<int> run_stress(const CommonArgs& a) {
 }  // namespace
 
 int cmd_stress(int argc, char** argv) {
-    return run_subcommand("stress", argc, argv, {"--filter"}, {}, 0,
-                          "usage: ptvk stress [--filter TEXT] [-o results.json] [--validate]\n", run_stress);
+    return run_subcommand("stress", argc, argv, {"--filter", "--draw"}, {}, 0,
+                          "usage: ptvk stress [--filter TEXT] [--draw silhouette|indexed|pull] [-o results.json] "
+                          "[--validate]\n",
+                          run_stress);
 }
 
 }  // namespace ptvk::app
