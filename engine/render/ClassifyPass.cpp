@@ -86,10 +86,16 @@ void ClassifyPass::write_descriptors(vk::DescriptorSet& set) const {
     }
 }
 
-Result<void> ClassifyPass::create_pipeline(const PassContext& ctx, VkPipelineLayout layout) {
+Result<void> ClassifyPass::create_pipeline(const PassContext& ctx, VkPipelineLayout layout, bool tf_cull) {
+    layout_ = layout;
+    return prepare(ctx, tf_cull);
+}
+
+Result<void> ClassifyPass::prepare(const PassContext& ctx, bool tf_cull) {
+    if (pipelines_[tf_cull].handle()) return success();
     vk::GraphicsPipelineDesc d;
-    d.name = "classify";
-    d.layout = layout;
+    d.name = tf_cull ? "classify" : "classify_opaque_tf";
+    d.layout = layout_;
     d.vertex_shader = "classify.vert";
     d.fragment_shader = indexed_ ? "classify_thick.frag" : "classify.frag";
     const float tol = static_cast<float>(ctx.scene->render.zero_tolerance);
@@ -100,15 +106,15 @@ Result<void> ClassifyPass::create_pipeline(const PassContext& ctx, VkPipelineLay
     const bool subgroup_counts =
         (di.subgroup_stages & VK_SHADER_STAGE_FRAGMENT_BIT) && (di.subgroup_ops & VK_SUBGROUP_FEATURE_BALLOT_BIT);
     // Constants: 0 the zero tolerance, 1 the stress-suite mutant bits, 2
-    // per-subgroup counting.
+    // per-subgroup counting, 3 the transparency test.
     const std::uint32_t mutant_bits =
         (ctx.mutant.zero_tolerance_s2 ? 1u : 0u) | (ctx.mutant.thickness_from_positions ? 2u : 0u);
-    d.fragment_spec.values = {tol_bits, mutant_bits, subgroup_counts ? 1u : 0u};
+    d.fragment_spec.values = {tol_bits, mutant_bits, subgroup_counts ? 1u : 0u, tf_cull ? 1u : 0u};
     d.color_formats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT};
     if (indexed_)
         d.color_formats.insert(d.color_formats.end(),
                                {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT});
-    PTVK_TRY(pipeline_, vk::create_graphics_pipeline(ctx.dev(), d));
+    PTVK_TRY(pipelines_[tf_cull], vk::create_graphics_pipeline(ctx.dev(), d));
     return success();
 }
 
@@ -126,7 +132,7 @@ void ClassifyPass::record_setup(VkCommandBuffer cmd) const {
                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
-void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count) const {
+void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count, bool tf_cull) const {
     // One fragment per tet over the rows that hold them (every texel of a
     // tet is written; the tail past the last tet is never read).
     const std::uint32_t rows = rows_for(count);
@@ -150,7 +156,7 @@ void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set, std::uint32
     const VkRect2D sc{{0, 0}, {grid_w_, rows}};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[tf_cull]);
     set.bind(cmd);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);

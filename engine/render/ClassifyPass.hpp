@@ -27,7 +27,11 @@ public:
     static Result<ClassifyPass> create(const PassContext& ctx);
     void add_bindings(std::vector<vk::Binding>& out) const;
     void write_descriptors(vk::DescriptorSet& set) const;
-    Result<void> create_pipeline(const PassContext& ctx, VkPipelineLayout layout);
+    // The variant for a TF with (tf_cull) or without a texel of tau = 0: the
+    // transparency test is compiled out of the second ("classify_opaque_tf").
+    // Variants are built on first use.
+    Result<void> create_pipeline(const PassContext& ctx, VkPipelineLayout layout, bool tf_cull);
+    Result<void> prepare(const PassContext& ctx, bool tf_cull);
 
     // A frame's classification, in three parts so that GPU timestamps can
     // bracket the draw alone: clear the counters after the previous frame's
@@ -35,7 +39,7 @@ public:
     // copies, host reads and the fan draw's vertex stage.
     void record_setup(VkCommandBuffer cmd) const;
     // Classifies device tets 0 .. count-1 (the TF's candidates).
-    void record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count) const;
+    void record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count, bool tf_cull) const;
     void record_done(VkCommandBuffer cmd) const;
     VkImage key_image() const { return key_.handle(); }
     VkImage case_image() const { return case_image_.handle(); }
@@ -56,7 +60,8 @@ private:
     bool indexed_ = false;
     vk::Image geom_, key_, thick_clip_, thick_ray_, case_image_;
     vk::Buffer counters_;
-    vk::Pipeline pipeline_;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    std::array<vk::Pipeline, 2> pipelines_;  // [tf_cull]
 };
 
 }  // namespace ptvk

@@ -158,7 +158,7 @@ Result<void> PtRenderer::Impl::create_pipelines() {
     // The opaque pass pushes each mesh's base colour.
     PTVK_TRY(layout, vk::create_pipeline_layout(ctx.dev(), layouts, opaque ? OpaquePass::kPushBytes : 0u));
     shared_set = {set->handle(), layout};
-    PTVK_CHECK_OK(classify->create_pipeline(ctx, layout));
+    PTVK_CHECK_OK(classify->create_pipeline(ctx, layout, inputs->tf_cull()));
     PTVK_CHECK_OK(fans->create_pipelines(ctx, layout, target->format(), *inputs));
     if (opaque) PTVK_CHECK_OK(opaque->create_pipeline(ctx, layout, target->format()));
     return success();
@@ -210,6 +210,8 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     const auto t_frame = Clock::now();
     sh::PtFrame f = m.inputs->frame_constants(m.ctx, cam);
     m.inputs->write_frame(f);
+    const bool tf_cull = m.inputs->tf_cull();
+    PTVK_CHECK_OK(m.classify->prepare(m.ctx, tf_cull));
 
     // ---- submit 1: classify, then copy the keys out.
     VkCommandBuffer cmd = m.cmd_classify;
@@ -220,7 +222,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     m.queries->write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     const std::uint32_t classified = m.inputs->classified_count();
     st.classified = classified;
-    m.classify->record(cmd, m.shared_set, classified);
+    m.classify->record(cmd, m.shared_set, classified, tf_cull);
     m.queries->write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
     m.classify->record_done(cmd);
     m.sort->record_copies(cmd, *m.classify, classified);

@@ -167,6 +167,7 @@ Result<void> SceneInputs::set_transfer_function(const PassContext& ctx, vk::Desc
         if (set) set->write_buffer(sh::BIND_TF_OPAQUE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tf_opaque_);
     }
     tf_opaque_.write(t.opaque_prefix.data(), runs_bytes);
+    tf_cull_ = ctx.scene->render.cull_transparent && t.opaque_prefix.back() < n;
     TetPartition partition;
     if (ctx.scene->render.cull_transparent) {
         partition = partition_transparent_tets(device_tets_, u_, t);

@@ -54,6 +54,9 @@ public:
     // Whether every TF texel is the same, colour and tau (a homogeneous
     // medium); PtFrame.tf_constant then holds that texel.
     bool tf_constant() const { return tf_constant_; }
+    // Whether the classification must test for transparent tets: culling is
+    // on and some TF texel has tau = 0 (else none is transparent).
+    bool tf_cull() const { return tf_cull_; }
     // Bounds on the optical depths of any segment the draw can see under
     // this TF (the classified tets; SegmentDepthBounds.hpp).
     const SegmentDepthBounds& segment_bounds() const { return segment_bounds_; }
@@ -81,7 +84,7 @@ private:
     bool keep_tets_ = false;
     std::vector<Tet> tets_host_;
     TransferFunction tf_;
-    bool tf_constant_tau_ = false, tf_constant_ = false;
+    bool tf_constant_tau_ = false, tf_constant_ = false, tf_cull_ = false;
     std::array<float, 4> tf_first_texel_{};
     std::vector<float> tet_diameter_;  // device_tets_'s longest edges
     SegmentDepthBounds segment_bounds_;

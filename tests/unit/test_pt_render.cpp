@@ -440,7 +440,10 @@ TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
             // The scene's own TF reads the table: it is built with the renderer.
             EXPECT_EQ(mem.at("psi_table"), std::uint64_t(512) * 512 * 4);
         }
-        EXPECT_EQ(reg.count("classify"), 1);
+        // The TF has no texel of tau = 0: the classification's
+        // transparency test is compiled out.
+        EXPECT_EQ(reg.count("classify_opaque_tf"), 1);
+        EXPECT_EQ(reg.count("classify"), 0);
         // Benchmark-only and on-demand pieces are absent by default.
         EXPECT_EQ(reg.count("raster_baseline"), 0);
         EXPECT_EQ(reg.count("capture_fans"), 0);

@@ -7,6 +7,7 @@
 
 #include "mesh/Generators.hpp"
 #include "scene/TfTexels.hpp"
+#include "vk/Pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -162,6 +163,45 @@ TEST_F(VkTest, TransferFunctionChangeTurnsACulledTetVisible) {
     ASSERT_TRUE(fresh.ok()) << fresh.error().message;
     EXPECT_EQ(*img, fresh->pixels);
     EXPECT_GT(alpha_sum(*img), 1.0);
+}
+
+// The classification's transparency test is compiled in only while the TF
+// has a texel of tau = 0 (ClassifyPass's variants): a TF change that brings
+// a zero run builds the variant with the test, which then culls tets the
+// CPU partition left for it, with the same image as a fresh renderer's.
+TEST_F(VkTest, TheTransparencyTestIsBuiltOnlyForATfWithAZeroTexel) {
+    GridGenerator g;
+    g.cells = {12, 11, 10};
+    g.field = GeneratorField::Blobs;
+    const TetMesh mesh = generate_grid(g);
+    Scene s = basic_scene(48, 48, Colouring::Average);
+    s.tf.points = {{0.0, {0.1, 0.2, 1.0}, 0.5}, {1.0, {1.0, 0.15, 0.1}, 6.0}};
+    auto r = PtRenderer::create(*device, mesh, s);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const auto& reg = vk::PipelineRegistry::instance();
+    EXPECT_EQ(reg.count("classify_opaque_tf"), 1);
+    EXPECT_EQ(reg.count("classify"), 0);
+    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+    auto st = (*r)->render(cam);
+    ASSERT_TRUE(st.ok()) << st.error().message;
+    EXPECT_EQ(st->per_class[6], 0u);
+    Scene s2 = s;
+    s2.tf.points = {{0.0, {0.1, 0.2, 1.0}, 0.0}, {0.35, {0.1, 0.2, 1.0}, 0.0}, {0.6, {0.1, 1.0, 0.3}, 2.0},
+                    {1.0, {1.0, 0.15, 0.1}, 6.0}};
+    ASSERT_TRUE((*r)->set_transfer_function(s2.tf).ok());
+    st = (*r)->render(cam);
+    ASSERT_TRUE(st.ok()) << st.error().message;
+    EXPECT_EQ(reg.count("classify"), 1);
+    // Transparent = left out by the partition + culled by the pass itself.
+    const auto partitioned = static_cast<std::uint32_t>(mesh.tet_count() - st->classified);
+    EXPECT_GT(partitioned, 0u);
+    EXPECT_GT(st->per_class[6], partitioned) << "the classification's own test culled nothing";
+    auto img = (*r)->read_image();
+    ASSERT_TRUE(img.ok());
+    auto fresh = render_scene_once(*device, mesh, s2);
+    ASSERT_TRUE(fresh.ok()) << fresh.error().message;
+    EXPECT_EQ(*img, fresh->pixels);
+    EXPECT_EQ(st->per_class, fresh->stats.per_class);
 }
 
 // A grid under a TF whose low third is transparent (the W2 workload's TF on
