@@ -19,15 +19,20 @@ std::uint32_t word(std::uint32_t cls, std::uint32_t p0, std::uint32_t p1, std::u
     return cls | ((p0 | p1 << 2 | p2 << 4 | p3 << 6) << shared::PT_ORDER_SHIFT);
 }
 
+// Five tets, one per class, in a draw order that is not their id order.
+struct FiveClasses {
+    std::vector<Tet> tets = {{10, 11, 12, 13}, {20, 21, 22, 23}, {30, 31, 32, 33}, {40, 41, 42, 43}, {50, 51, 52, 53}};
+    std::uint32_t V = 100, T = 5;
+    std::vector<std::uint32_t> words = {word(1, 0, 1, 2, 3), word(2, 3, 2, 1, 0), word(3, 1, 0, 3, 2),
+                                        word(4, 2, 3, 0, 1), 5u};
+    std::vector<std::uint32_t> order = {4, 1, 0, 3, 2};
+};
+
 TEST(FanIndexStream, EveryClassGetsItsFanInDrawOrder) {
-    const std::vector<Tet> tets = {{10, 11, 12, 13}, {20, 21, 22, 23}, {30, 31, 32, 33}, {40, 41, 42, 43},
-                                   {50, 51, 52, 53}};
-    const std::uint32_t V = 100, T = 5;
-    const std::vector<std::uint32_t> words = {word(1, 0, 1, 2, 3), word(2, 3, 2, 1, 0), word(3, 1, 0, 3, 2),
-                                              word(4, 2, 3, 0, 1), 5u};
-    const std::vector<std::uint32_t> order = {4, 1, 0, 3, 2};
-    std::vector<std::uint32_t> out(order.size() * kFanIndicesPerTet, 0xdeadbeef);
-    const std::uint32_t n = write_fan_indices(order, words.data(), tets, V, out.data());
+    const FiveClasses c;
+    const std::uint32_t V = c.V, T = c.T;
+    std::vector<std::uint32_t> out(c.order.size() * kFanIndicesPerTet, 0xdeadbeef);
+    const std::uint32_t n = write_fan_indices(c.order, c.words.data(), c.tets, V, out.data());
     // 2 + 4 + 3 + 1 + 2 triangles.
     ASSERT_EQ(n, 3u * 12u);
     const std::vector<std::uint32_t> want = {
@@ -46,14 +51,10 @@ TEST(FanIndexStream, EveryClassGetsItsFanInDrawOrder) {
 }
 
 TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
-    const std::vector<Tet> tets = {{10, 11, 12, 13}, {20, 21, 22, 23}, {30, 31, 32, 33}, {40, 41, 42, 43},
-                                   {50, 51, 52, 53}};
-    const std::uint32_t V = 100, T = 5;
-    const std::vector<std::uint32_t> words = {word(1, 0, 1, 2, 3), word(2, 3, 2, 1, 0), word(3, 1, 0, 3, 2),
-                                              word(4, 2, 3, 0, 1), 5u};
-    const std::vector<std::uint32_t> order = {4, 1, 0, 3, 2};
-    std::vector<std::uint32_t> out(order.size() * kSilhouetteIndicesPerTet, 0xdeadbeef);
-    const std::uint32_t n = write_silhouette_indices(order, words.data(), tets, V, out.data());
+    const FiveClasses c;
+    const std::uint32_t V = c.V, T = c.T;
+    std::vector<std::uint32_t> out(c.order.size() * kSilhouetteIndicesPerTet, 0xdeadbeef);
+    const std::uint32_t n = write_silhouette_indices(c.order, c.words.data(), c.tets, V, out.data());
     // 2 + 2 + 1 + 1 + 1 triangles; the first vertex of each is the tet's
     // provoking vertex V + t (it stands at corner a).
     ASSERT_EQ(n, 3u * 7u);
@@ -71,7 +72,7 @@ TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
     EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
     EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
     std::uint32_t one = 7;
-    EXPECT_EQ(write_silhouette_indices({}, words.data(), tets, V, &one), 0u);
+    EXPECT_EQ(write_silhouette_indices({}, c.words.data(), c.tets, V, &one), 0u);
     EXPECT_EQ(one, 7u);
 }
 
