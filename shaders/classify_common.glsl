@@ -46,8 +46,8 @@ layout(constant_id = 1) const uint MUTANT = 0u;
 // one per tet (a hot spot: every fragment adds to the same 7 words), where
 // the device has subgroup ballots in the fragment stage.
 layout(constant_id = 2) const bool SUBGROUP_COUNTS = false;
-// Whether the frame's TF has a texel of tau = 0 (and culling is on): without
-// one no tet is transparent, and the test below is compiled out
+// Whether culling is on (render.cull_transparent) and the frame's TF has a
+// texel of tau = 0: else no tet is left out, and the test below is compiled out
 // (ClassifyPass's variants; llvmpipe would run its two lookups per lane).
 layout(constant_id = 3) const bool TF_CULL = true;
 
@@ -75,7 +75,7 @@ void count_class(uint slot) {
 // pixel bit for bit as it was. The arithmetic is TfTexels.hpp's
 // texels_read.
 bool tet_is_transparent(vec4 S) {
-    if (!TF_CULL || frame.tf_cull.y < 0.5) return false;
+    if (!TF_CULL) return false;
     const float lo = min(min(S.x, S.y), min(S.z, S.w)), hi = max(max(S.x, S.y), max(S.z, S.w));
     const float n1 = frame.tf_cull.x;
     const float margin = frame.tf_cull.z + n1 * 1e-6 * (1.0 + max(abs(lo), abs(hi)) * frame.tf_range.y);
@@ -84,7 +84,6 @@ bool tet_is_transparent(vec4 S) {
     return tf_opaque_prefix[uint(last) + 1u] == tf_opaque_prefix[uint(first)];
 }
 
-float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
 
 // Element k (0..3) of four values by selects: a local array indexed by a
 // per-lane value is a gather lane by lane on llvmpipe.

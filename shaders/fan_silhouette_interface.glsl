@@ -5,7 +5,7 @@
 // "flat out" or "flat in".
 //   v_thick      the thick vertex T: NDC x, y; h; its front scalar sf
 //   v_thick_ray  T's other interpolants: sb * r, A, r (fan_vertex.glsl);
-//                w = the number of fan pieces of the class (1 to 4)
+//                w unused
 //   v_corner[k]  outline corner k of the fan: NDC minus T's, h, scalar
 //   v_inv_area   1 / [corner k x corner k+1], the inverse doubled signed
 //                area of piece k (T, corner k, corner k+1 mod 4); 0 for a

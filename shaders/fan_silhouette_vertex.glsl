@@ -40,8 +40,6 @@ layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 
 
 #include "near_plane_corner.glsl"
 
-float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
-
 // h of a clip position (fan_silhouette_interface.glsl).
 float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1.0 / clip.w; }
 
@@ -76,7 +74,7 @@ void main() {
             const uint packed = uvec4(0x24u, 0xD8u, 0x58u, 0xFEu)[cls - 1u];
             const uint pieces = uvec4(3u, 4u, 2u, 1u)[cls - 1u];
             v_thick = vec4(T, corner_h(tc), tr.x);
-            v_thick_ray = vec4(tr.yzw, float(pieces));
+            v_thick_ray = vec4(tr.yzw, 0.0);
             vec2 d[4];
             for (int k = 0; k < 4; ++k) {
                 const vec4 V = vertices[ids[case_vertex(word, (packed >> (2u * uint(k))) & 3u)]];

@@ -32,6 +32,9 @@ uint case_class(uint word) { return word & PT_CLASS_MASK; }
 // Vertex k (0..3 = a, b, c, d) of the case permutation.
 uint case_vertex(uint word, uint k) { return (word >> (PT_ORDER_SHIFT + 2u * k)) & 3u; }
 
+// The 2D cross product [u x v] (twice the signed area of the triangle 0 u v).
+float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
+
 // Unit roundoff of float (2^-24): rounding thresholds are multiples of it.
 const float PT_FLOAT_EPS = 5.9604645e-8;
 

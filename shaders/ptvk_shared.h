@@ -176,7 +176,7 @@ struct PtFrame {
     vec4 pixel_ray;     // xy = 2 / framebuffer size, zw unused
     vec4 ray_offset;    // xy = (P20, P21), zw = (1/P00, 1/P11) or 0 if orthographic
     vec4 tf_texcoord;   // TF texture coordinate of u in [0, 1]: u * x + y, texel centres (x = (n-1)/n, y = 0.5/n)
-    vec4 tf_cull;       // x = TF texels - 1, y = 1 if transparent tets are left out, z = margin in texels, w unused
+    vec4 tf_cull;       // x = TF texels - 1, z = margin in texels, y and w unused (ClassifyPass's TF_CULL says whether to cull)
     uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
     uint classified_count;  // tets the classification covers (device ids 0..n-1; <= tet_count)
     uint grid_shift;    // log2 grid_width: the grid is a power of two wide, so a tet's texel is a shift and a mask

@@ -16,8 +16,9 @@ using R = RenderResource;
 // (PSI_TAIL_DEPTH in fan_common.glsl).
 static constexpr double kPsiTailDepth = 40.0;
 
-void FanPass::declare(PassGraph& graph, const Scene& scene, bool indexed, bool silhouette, bool opaque) {
+void FanPass::declare(PassGraph& graph, const Scene& scene, DrawPath draw_path, bool opaque) {
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
+    const bool indexed = draw_path != DrawPath::Pull, silhouette = draw_path == DrawPath::Silhouette;
     // What the vertex stage reads: the index stream over the precomputed
     // vertices (the silhouette's also the case words, in geom), or the
     // order, the classification and the mesh.
@@ -40,12 +41,11 @@ void FanPass::declare(PassGraph& graph, const Scene& scene, bool indexed, bool s
 
 Result<FanPass> FanPass::create(const PassContext& ctx) {
     FanPass p;
-    p.indexed_ = ctx.uses(R::IndexStream);
-    p.silhouette_ = ctx.silhouette;
+    p.draw_ = ctx.draw;
     p.preint_ = ctx.uses(R::Psi);
     p.context_ = ctx.uses(R::OpaqueDepth);
     vk::Device& dev = ctx.dev();
-    if (!p.indexed_) {
+    if (!ctx.indexed()) {
         // Pulled fans: indexed indirect draws, one per chunk of PT_FAN_CHUNK
         // tets, all replaying one static uint16 pattern (see fan.vert):
         // (0,1,2) (0,2,3) (0,3,4) (0,4,1), a closed fan over 5 slots.
@@ -68,7 +68,7 @@ Result<FanPass> FanPass::create(const PassContext& ctx) {
                          "' lacks"};
         // One clip position per vertex id of the draw (fan slots, or the
         // indexed draw's mesh, thick and near-plane ids).
-        const VkDeviceSize ids = p.indexed_ ? VkDeviceSize(ctx.vertex_count) + 5ull * ctx.tet_count
+        const VkDeviceSize ids = ctx.indexed() ? VkDeviceSize(ctx.vertex_count) + 5ull * ctx.tet_count
                                             : VkDeviceSize(ctx.tet_count) * sh::PT_FAN_SLOTS;
         PTVK_TRY(p.capture_, vk::Buffer::create(dev, ids * 16,
                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -102,10 +102,8 @@ Result<void> FanPass::create_pipelines(const PassContext& ctx, VkPipelineLayout 
     vk::GraphicsPipelineDesc d;
     d.name = "capture_fans";
     d.layout = layout;
-    d.vertex_shader = silhouette_ ? "fan_silhouette_capture.vert"
-                      : indexed_  ? "fan_indexed_capture.vert"
-                                  : "fan_capture.vert";
-    d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (silhouette_ ? "_silhouette" : "") + ".frag";
+    d.vertex_shader = vertex_shader(true);
+    d.fragment_shader = fragment_shader(false);
     d.vertex_spec.values = {1u};  // NEAR_PATH: capture whatever the frame had
     d.fragment_spec.values = {1u};
     d.color_formats = {color_format};
@@ -155,14 +153,23 @@ std::string FanPass::variant_name(std::uint32_t variant) const {
            ((variant & kConstantTf) ? "_constant_tf" : "") + ((variant & kPsiSeries) ? "_psi_series" : "");
 }
 
+std::string FanPass::vertex_shader(bool capture) const {
+    const char* base = draw_ == DrawPath::Silhouette ? "fan_silhouette" : draw_ == DrawPath::Indexed ? "fan_indexed" : "fan";
+    return std::string(base) + (capture ? "_capture" : "") + ".vert";
+}
+
+std::string FanPass::fragment_shader(bool context) const {
+    return std::string(preint_ ? "fan_preint" : "fan_average") + (context ? "_context" : "") +
+           (draw_ == DrawPath::Silhouette ? "_silhouette" : "") + ".frag";
+}
+
 Result<vk::Pipeline> FanPass::make_pipeline(const PassContext& ctx, std::uint32_t variant) const {
     const bool near_path = (variant & kNearPath) != 0;
     vk::GraphicsPipelineDesc d;
     d.name = variant_name(variant);
     d.layout = layout_;
-    d.vertex_shader = silhouette_ ? "fan_silhouette.vert" : indexed_ ? "fan_indexed.vert" : "fan.vert";
-    d.fragment_shader = std::string(preint_ ? "fan_preint" : "fan_average") + (context_ ? "_context" : "") +
-                        (silhouette_ ? "_silhouette" : "") + ".frag";
+    d.vertex_shader = vertex_shader(false);
+    d.fragment_shader = fragment_shader(context_);
     // Specialization constant 0 of both stages: NEAR_PATH.
     d.vertex_spec.values = {near_path ? 1u : 0u};
     // Constant 1 of the fragment stage: the stress-suite mutant bits; 2 to

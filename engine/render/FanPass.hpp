@@ -52,7 +52,7 @@ public:
     static constexpr double kSeriesMaxDepth = 1.0, kSeriesMaxSlope = 0.15;
 
     // Adds the fan draw (and the baseline's capture and redraw).
-    static void declare(PassGraph& graph, const Scene& scene, bool indexed, bool silhouette, bool opaque);
+    static void declare(PassGraph& graph, const Scene& scene, DrawPath draw, bool opaque);
     static Result<FanPass> create(const PassContext& ctx);
     void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const;
     void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
@@ -86,9 +86,14 @@ private:
     void record_draw(VkCommandBuffer cmd, const ColorTarget& target, const SharedSet& set, VkPipeline pipeline,
                      const FanDrawList& list, bool vertex_input) const;
     Result<vk::Pipeline> make_pipeline(const PassContext& ctx, std::uint32_t variant) const;
+    // The draw's shaders: fan[_indexed|_silhouette][_capture].vert and
+    // fan_{preint,average}[_context][_silhouette].frag.
+    std::string vertex_shader(bool capture) const;
+    std::string fragment_shader(bool context) const;
     bool psi_tail(const SceneInputs& inputs) const;
 
-    bool indexed_ = false, silhouette_ = false, preint_ = false, context_ = false;
+    DrawPath draw_ = DrawPath::Pull;
+    bool preint_ = false, context_ = false;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkFormat color_format_ = VK_FORMAT_UNDEFINED;
     vk::Buffer fan_indices_;  // the pulled draw's static pattern

@@ -28,9 +28,10 @@ struct PassContext {
     // The classification grid: one texel per tet, row-major.
     std::uint32_t grid_w = 1, grid_h = 1;
     glm::dvec3 origin{0.0};  // the recentring origin (PtRenderer::origin)
-    // A CPU index stream draws the fans: render.draw = "indexed" or
-    // "silhouette" (never with the device sort); `silhouette` for the second.
-    bool indexed = false, silhouette = false;
+    // The fan draw that runs: render.draw, except that the device sort
+    // always pulls. The indexed and silhouette draws read a CPU index stream.
+    DrawPath draw = DrawPath::Pull;
+    bool indexed() const { return draw != DrawPath::Pull; }
 
     bool uses(RenderResource r) const { return graph.uses(r); }
     vk::Device& dev() const { return *device; }

@@ -92,7 +92,7 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
         return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(mesh.vertex_count()) +
                      " vertices) needs storage buffers larger than the " + std::to_string(max_range) +
                      "-byte maxStorageBufferRange of '" + dev.info().name + "'"};
-    if (ctx.indexed) {
+    if (ctx.indexed()) {
         // Vertex ids of the index stream: V mesh vertices, T thick vertices
         // and 4 T near-plane corners (fan_indexed_vertex.glsl).
         const std::uint64_t ids = std::uint64_t(ctx.vertex_count) + 5ull * tet_count;
@@ -108,12 +108,12 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
 // The pass graph of this scene: what the passes declare is all that exists.
 void PtRenderer::Impl::declare(bool opaque_context) {
     const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
-    ctx.graph.add(ClassifyPass::declare(ctx.indexed));
-    SortStage::declare(ctx.graph, gpu_sort, ctx.indexed);
+    ctx.graph.add(ClassifyPass::declare(ctx.indexed()));
+    SortStage::declare(ctx.graph, gpu_sort, ctx.indexed());
     // Opaque context geometry first: the fans blend over it and are cut by
     // its depth per fragment.
     if (opaque_context) ctx.graph.add(OpaquePass::declare());
-    FanPass::declare(ctx.graph, scene, ctx.indexed, ctx.silhouette, opaque_context);
+    FanPass::declare(ctx.graph, scene, ctx.draw, opaque_context);
     for (const PassDecl& p : ctx.graph.passes()) {
         PassInfo info{p.name, {}, {}};
         for (R r : p.reads) info.reads.emplace_back(resource_name(r));
@@ -123,7 +123,7 @@ void PtRenderer::Impl::declare(bool opaque_context) {
 }
 
 Result<void> PtRenderer::Impl::create_passes(const TetMesh& mesh, const GltfScene* context) {
-    PTVK_TRY(inputs, SceneInputs::create(ctx, mesh, ctx.indexed));
+    PTVK_TRY(inputs, SceneInputs::create(ctx, mesh, ctx.indexed()));
     PTVK_TRY(classify, ClassifyPass::create(ctx));
     PTVK_TRY(sort, SortStage::create(ctx, inputs->host_tets()));
     if (ctx.uses(R::OpaqueDepth)) {
@@ -168,8 +168,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     ctx.tet_count = static_cast<std::uint32_t>(mesh.tet_count());
     ctx.vertex_count = static_cast<std::uint32_t>(mesh.vertex_count());
     // The device sort builds its draw commands on the device: it pulls.
-    ctx.indexed = scene.render.draw != DrawPath::Pull && scene.render.sort != kGpuRadixSpec;
-    ctx.silhouette = ctx.indexed && scene.render.draw == DrawPath::Silhouette;
+    ctx.draw = scene.render.sort == kGpuRadixSpec ? DrawPath::Pull : scene.render.draw;
     ctx.origin = ctx.mutant.no_recentre ? glm::dvec3(0.0) : mesh.bounds().center();
     PTVK_CHECK_OK(check_limits(mesh));
     declare(context && !context->meshes.empty());
@@ -249,7 +248,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     st.draw_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
     PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
     st.total_ms = ms_since(t_frame);
-    st.draw_path = to_name(m.ctx.silhouette ? DrawPath::Silhouette : m.ctx.indexed ? DrawPath::Indexed : DrawPath::Pull);
+    st.draw_path = to_name(m.ctx.draw);
     m.color_valid = true;
     return st;
 }

@@ -227,7 +227,7 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     f.tf_texcoord = {float(double(tf_.resolution - 1) / tf_.resolution), float(0.5 / tf_.resolution), 0.0f, 0.0f};
     f.tf_constant = {tf_first_texel_[0], tf_first_texel_[1], tf_first_texel_[2], tf_first_texel_[3]};
     // Transparent tets: a margin of one texel (classify_common.glsl).
-    f.tf_cull = {float(tf_.resolution - 1), scene.render.cull_transparent ? 1.0f : 0.0f, 1.0f, 0.0f};
+    f.tf_cull = {float(tf_.resolution - 1), 0.0f, 1.0f, 0.0f};
     f.vertex_count = ctx.vertex_count;
     f.tet_count = ctx.tet_count;
     f.classified_count = classified_count();

@@ -37,7 +37,7 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
     const std::uint32_t n = ctx.tet_count;
     const VkDeviceSize texels = VkDeviceSize(ctx.grid_w) * ctx.grid_h;
     s->indexed_ = ctx.uses(R::IndexStream);
-    s->silhouette_ = ctx.silhouette;
+    s->silhouette_ = ctx.draw == DrawPath::Silhouette;
     s->tets_ = tets;
     if (ctx.uses(R::RadixBuffers)) {
         GpuRadixOptions go;
