@@ -164,6 +164,7 @@ set(PTVK_APP_SOURCES
 # ptvk_unit: one test file per component
 set(PTVK_UNIT_SOURCES
     tests/unit/test_base64.cpp
+    tests/unit/test_buffer_view.cpp
     tests/unit/test_case_table.cpp
     tests/unit/test_cell_mesh.cpp
     tests/unit/test_cell_split.cpp

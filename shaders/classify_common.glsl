@@ -95,11 +95,11 @@ int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); 
 void main() {
     const uint tet = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);
     if (tet >= frame.classified_count) return;
-    const uvec4 ids = tets[tet];
+    const uvec4 ids = mesh_tet(tet);
     vec3 P[4];
     float S[4];
     for (int i = 0; i < 4; ++i) {
-        const vec4 v = vertices[ids[i]];
+        const vec4 v = mesh_vertex(ids[i]);
         P[i] = v.xyz;
         S[i] = v.w;
     }

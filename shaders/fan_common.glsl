@@ -181,12 +181,13 @@ vec2 segment_weights(float a, float b) {
 // starts on the near plane at `origin` and goes along `dir` (unit length);
 // returns false if it misses.
 bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out float sf, out float sb) {
-    const uvec4 ids = tets[tet];
+    const uvec4 ids = mesh_tet(tet);
     vec3 P[4];
     float S[4];
     for (int i = 0; i < 4; ++i) {
-        P[i] = vertices[ids[i]].xyz;
-        S[i] = vertices[ids[i]].w;
+        const vec4 v = mesh_vertex(ids[i]);
+        P[i] = v.xyz;
+        S[i] = v.w;
     }
     float t0 = 0.0, t1 = 3.0e38;
     for (int f = 0; f < 4; ++f) {

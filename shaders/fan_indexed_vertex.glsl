@@ -28,7 +28,7 @@ void main() {
     const uint thin = frame.vertex_count, near_first = frame.vertex_count + frame.tet_count;
     v_near_tet = PT_NO_NEAR_TET;
     if (id < thin) {
-        const vec4 v = vertices[id];
+        const vec4 v = mesh_vertex(id);
         gl_Position = frame.view_proj * vec4(v.xyz, 1.0);
         v_ray = vec4(v.w, v.w, 0.0, 1.0);
     } else if (id < near_first) {

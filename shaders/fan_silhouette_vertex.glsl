@@ -56,7 +56,7 @@ void main() {
         const bool per_tet = id >= thin;
         const uint t = per_tet ? id - thin : 0u;
         const uint word = floatBitsToUint(imageLoad(geom_image, tet_texel(t)).w);
-        const uvec4 ids = tets[t];
+        const uvec4 ids = mesh_tet(t);
         // One statement places a mesh vertex and a tet's corner a, so the
         // two clip positions are the same bits and neighbouring outlines
         // meet without cracks.
@@ -77,7 +77,7 @@ void main() {
             v_thick_ray = vec4(tr.yzw, 0.0);
             vec2 d[4];
             for (int k = 0; k < 4; ++k) {
-                const vec4 V = vertices[ids[case_vertex(word, (packed >> (2u * uint(k))) & 3u)]];
+                const vec4 V = mesh_vertex(ids[case_vertex(word, (packed >> (2u * uint(k))) & 3u)]);
                 const vec4 c = frame.view_proj * vec4(V.xyz, 1.0);
                 d[k] = c.xy / c.w - T;
                 v_corner[k] = vec4(d[k], corner_h(c), V.w);

@@ -55,10 +55,10 @@ void main() {
     // SIMD batches that mix thick and thin slots, so a branch would run
     // both sides. Each point is a weighted sum of the permuted vertices
     // A, B, C, D (a, b, c, d of the case), weights chosen per class/slot.
-    const uvec4 ids = tets[tet];
+    const uvec4 ids = mesh_tet(tet);
     const uvec4 perm = uvec4(case_vertex(word, 0u), case_vertex(word, 1u), case_vertex(word, 2u), case_vertex(word, 3u));
-    const vec4 VA = vertices[ids[perm.x]], VB = vertices[ids[perm.y]];
-    const vec4 VC = vertices[ids[perm.z]], VD = vertices[ids[perm.w]];
+    const vec4 VA = mesh_vertex(ids[perm.x]), VB = mesh_vertex(ids[perm.y]);
+    const vec4 VC = mesh_vertex(ids[perm.z]), VD = mesh_vertex(ids[perm.w]);
     const vec3 A = VA.xyz, B = VB.xyz, C = VC.xyz, D = VD.xyz;
     const vec4 S = vec4(VA.w, VB.w, VC.w, VD.w);
     // Slot 0 is the thick vertex; slots 1..4 follow the outline, 3 bits each

@@ -8,7 +8,7 @@
 // tet. Projecting such a tet's vertices directly would flip them through
 // the eye, which is why VTK drops these tets; here they are drawn exactly.
 void near_plane_corner(uint tet, uint slot) {
-    const uvec4 ids = tets[tet];
+    const uvec4 ids = mesh_tet(tet);
     const float zn = -frame.clip_planes.x;
     vec3 E[4];
     for (int i = 0; i < 4; ++i) E[i] = (frame.view * vec4(vertex_position(ids[i]), 1.0)).xyz;

@@ -3,8 +3,13 @@
 #extension GL_GOOGLE_include_directive : require
 #include "ptvk_shared.h"
 
-layout(std430, set = 0, binding = BIND_VERTICES) readonly buffer Vertices { vec4 vertices[]; };
-layout(std430, set = 0, binding = BIND_TETS) readonly buffer Tets { uvec4 tets[]; };
+// The mesh as uniform texel buffers: a texelFetch is one load per lane on
+// llvmpipe, where a storage-buffer read at a per-lane index is a loop over
+// the lanes with a branch per lane and component (vk::BufferView).
+layout(set = 0, binding = BIND_VERTICES) uniform samplerBuffer vertex_records;  // (x, y, z, s) per vertex
+layout(set = 0, binding = BIND_TETS) uniform usamplerBuffer tet_records;       // 4 vertex ids per tet
+vec4 mesh_vertex(uint v) { return texelFetch(vertex_records, int(v)); }
+uvec4 mesh_tet(uint t) { return texelFetch(tet_records, int(t)); }
 #define PT_FRAME_BINDING BIND_FRAME
 #include "pt_frame.glsl"
 
@@ -17,7 +22,7 @@ float clip_w(vec3 x) {
     return m[0][3] * x.x + m[1][3] * x.y + m[2][3] * x.z + m[3][3];
 }
 
-vec3 vertex_position(uint v) { return vertices[v].xyz; }
+vec3 vertex_position(uint v) { return mesh_vertex(v).xyz; }
 
 // A scalar as the TF's normalised coordinate u in [0, 1]; the TF texture
 // is read at texel coordinate u * (N - 1) (engine/scene/TfTexels.hpp).

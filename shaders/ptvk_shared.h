@@ -86,10 +86,11 @@ PTVK_FN uint fan_chunk_vertex_offset(uint c) { return c * PT_FAN_CHUNK * PT_FAN_
 
 // ---------------------------------------------------------------- bindings
 // Set 0, shared by the classification and draw pipelines.
-// vec4 per vertex: xyz = position (recentred in double, then float), w =
-// the selected scalar. One 16-byte load gives the fan vertex stage both.
+// Uniform texel buffer RGBA32F, one texel per vertex: xyz = position
+// (recentred in double, then float), w = the selected scalar. One 16-byte
+// fetch gives the fan vertex stage both.
 PTVK_CONST uint BIND_VERTICES = 0u;
-PTVK_CONST uint BIND_TETS = 2u;        // storage buffer: uvec4 per tet
+PTVK_CONST uint BIND_TETS = 2u;        // uniform texel buffer RGBA32UI: 4 vertex ids per tet
 PTVK_CONST uint BIND_CASES = 3u;       // uniform buffer: the 81 case words (uvec4[21])
 PTVK_CONST uint BIND_GEOM = 4u;        // storage image RGBA32F
 PTVK_CONST uint BIND_KEY = 5u;         // unused since the key is a colour attachment (number kept free)

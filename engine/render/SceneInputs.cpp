@@ -13,6 +13,9 @@ namespace ptvk {
 namespace sh = shared;
 
 static constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// The mesh's vertex and tet records, which the shaders read as uniform
+// texel buffers (vk::BufferView says why).
+static constexpr VkBufferUsageFlags kMeshRecords = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 
 // Vertices as vec4: the position recentred in double then rounded to float,
 // and the scalar normalised to the TF domain in double, u = (s - lo) / (hi -
@@ -54,8 +57,11 @@ Result<SceneInputs> SceneInputs::create(const PassContext& ctx, const TetMesh& m
     in.scalar_hi_ = domain[1];
     in.local_bounds_ = {mesh.bounds().min - ctx.origin, mesh.bounds().max - ctx.origin};
     vk::Device& dev = ctx.dev();
-    const std::vector<float> v = device_vertices(mesh, ctx.origin, in.scalar_lo_, in.scalar_hi_, ctx.mutant.raw_scalars);
-    PTVK_TRY(in.vertices_, vk::upload_buffer(dev, *ctx.pool, v.data(), v.size() * sizeof(float), kStorage, "mesh"));
+    std::vector<float> v = device_vertices(mesh, ctx.origin, in.scalar_lo_, in.scalar_hi_, ctx.mutant.raw_scalars);
+    if (v.empty()) v.resize(4);  // a texel view holds one record at least
+    PTVK_TRY(in.vertices_, vk::upload_buffer(dev, *ctx.pool, v.data(), v.size() * sizeof(float), kMeshRecords, "mesh"));
+    PTVK_TRY(in.vertex_view_, vk::create_texel_view(dev, in.vertices_, VK_FORMAT_R32G32B32A32_SFLOAT, v.size() / 4,
+                                                    "the mesh's vertices"));
     in.device_tets_ = device_tets(mesh);
     in.tet_diameter_ = tet_diameters(mesh.positions, in.device_tets_);
     in.keep_tets_ = keep_tets;
@@ -90,8 +96,8 @@ Result<SceneInputs> SceneInputs::create(const PassContext& ctx, const TetMesh& m
 }
 
 void SceneInputs::add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) {
-    out.push_back({sh::BIND_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
-    out.push_back({sh::BIND_TETS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
+    out.push_back({sh::BIND_VERTICES, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kAllStages});
+    out.push_back({sh::BIND_TETS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kAllStages});
     out.push_back({sh::BIND_CASES, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAllStages});
     out.push_back({sh::BIND_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAllStages});
     out.push_back({sh::BIND_TF, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kAllStages});
@@ -113,8 +119,8 @@ Result<void> SceneInputs::write_descriptors(const PassContext& ctx, vk::Descript
                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
         set.write_sampled_image(sh::BIND_PSI, psi_texture_.view(), sampler_);
     }
-    const VkDescriptorType sb = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ub = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    set.write_buffer(sh::BIND_VERTICES, sb, vertices_);
+    const VkDescriptorType ub = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    set.write_texel_buffer(sh::BIND_VERTICES, vertex_view_);
     set.write_buffer(sh::BIND_CASES, ub, cases_);
     set.write_buffer(sh::BIND_FRAME, ub, frame_);
     return success();
@@ -197,8 +203,13 @@ Result<void> SceneInputs::upload_tets(const PassContext& ctx, vk::DescriptorSet*
     for (std::size_t i = 0; i < tets.size(); ++i) tets[i] = device_tets_[partition.order[i]];
     // The previous frame may still read the old buffer (the explorer's TF edits).
     if (tets_.handle()) ctx.dev().wait_idle();
-    PTVK_TRY(tets_, vk::upload_buffer(ctx.dev(), *ctx.pool, tets.data(), tets.size() * sizeof(Tet), kStorage, "mesh"));
-    if (set) set->write_buffer(sh::BIND_TETS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tets_);
+    tet_view_.reset();  // the old buffer's view goes first
+    const std::size_t records = std::max<std::size_t>(tets.size(), 1);  // a texel view holds one at least
+    if (tets.empty()) tets.push_back({0, 0, 0, 0});                       // never classified: count 0
+    PTVK_TRY(tets_, vk::upload_buffer(ctx.dev(), *ctx.pool, tets.data(), records * sizeof(Tet), kMeshRecords, "mesh"));
+    PTVK_TRY(tet_view_, vk::create_texel_view(ctx.dev(), tets_, VK_FORMAT_R32G32B32A32_UINT, records, "the mesh's tets"));
+    tets.resize(device_tets_.size());
+    if (set) set->write_texel_buffer(sh::BIND_TETS, tet_view_);
     // The indexed draw's CPU half reads these in place: same size, same storage.
     if (keep_tets_) {
         tets_host_.resize(tets.size());

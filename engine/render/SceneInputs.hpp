@@ -76,6 +76,7 @@ private:
     bool psi_table_ready_ = false;
     Result<void> upload_tets(const PassContext& ctx, vk::DescriptorSet* set, TetPartition partition);
     vk::Buffer vertices_, tets_, cases_, frame_, tf_opaque_;
+    vk::BufferView vertex_view_, tet_view_;  // declared after their buffers: destroyed first
     vk::Image tf_texture_, psi_texture_;
     vk::Sampler sampler_;
     std::vector<Tet> device_tets_;  // in mesh order, degenerate tets collapsed

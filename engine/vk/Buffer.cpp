@@ -95,4 +95,26 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
     return *this;
 }
 
+Result<BufferView> create_texel_view(Device& device, VkBuffer buffer, VkFormat format, VkDeviceSize count,
+                                     const std::string& what) {
+    VkFormatProperties fp{};
+    vkGetPhysicalDeviceFormatProperties(device.physical(), format, &fp);
+    if (!(fp.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+        return Error{"'" + device.info().name + "' cannot read " + what +
+                     " from a uniform texel buffer (VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT for format " +
+                     std::to_string(int(format)) + ")"};
+    const VkDeviceSize most = device.limits().maxTexelBufferElements;
+    if (count > most)
+        return Error{what + ": " + std::to_string(count) + " records, more than the " + std::to_string(most) +
+                     " texels '" + device.info().name + "' holds in one texel buffer (maxTexelBufferElements)"};
+    VkBufferViewCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    ci.buffer = buffer;
+    ci.format = format;
+    ci.offset = 0;
+    ci.range = count * 16;
+    VkBufferView view = VK_NULL_HANDLE;
+    PTVK_VK_TRY(vkCreateBufferView(device, &ci, nullptr, &view), "vkCreateBufferView");
+    return BufferView(device, view);
+}
+
 }  // namespace ptvk::vk

@@ -57,4 +57,16 @@ private:
     bool coherent_ = true;
 };
 
+// A typed view of a buffer, read in shaders as a uniform texel buffer
+// (samplerBuffer / usamplerBuffer with texelFetch). On llvmpipe a texel
+// fetch is one load per lane, where a storage-buffer read at a per-lane
+// index is a loop over the lanes with a branch per lane and component.
+using BufferView = Handle<VkBufferView, vkDestroyBufferView>;
+
+// A view of all of `buffer` as `count` texels of `format` (a 16-byte
+// format: four 32-bit components). Fails, naming what, when the device cannot
+// read that format from a texel buffer or holds fewer texels in one.
+Result<BufferView> create_texel_view(Device& device, VkBuffer buffer, VkFormat format, VkDeviceSize count,
+                                     const std::string& what);
+
 }  // namespace ptvk::vk

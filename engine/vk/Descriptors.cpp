@@ -51,6 +51,16 @@ void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, V
     vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
 }
 
+void DescriptorSet::write_texel_buffer(std::uint32_t binding, VkBufferView view) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set_;
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    w.pTexelBufferView = &view;
+    vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
+}
+
 void DescriptorSet::write_image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;

@@ -30,6 +30,7 @@ public:
 
     void write_buffer(std::uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize range = VK_WHOLE_SIZE);
     void write_storage_image(std::uint32_t binding, VkImageView view);
+    void write_texel_buffer(std::uint32_t binding, VkBufferView view);
     void write_sampled_image(std::uint32_t binding, VkImageView view, VkSampler sampler);
 
 private:

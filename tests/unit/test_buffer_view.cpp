@@ -1,0 +1,31 @@
+// vk::create_texel_view: the mesh's records as uniform texel buffers.
+#include "VkTestSupport.hpp"
+
+#include "vk/Buffer.hpp"
+
+namespace ptvk::test {
+
+TEST_F(VkTest, TexelViewCoversTheRecordsAskedFor) {
+    auto buf = vk::Buffer::create(*device, 64, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::Upload, "test");
+    ASSERT_TRUE(buf.ok()) << buf.error().message;
+    auto view = vk::create_texel_view(*device, *buf, VK_FORMAT_R32G32B32A32_UINT, 4, "the test's records");
+    ASSERT_TRUE(view.ok()) << view.error().message;
+    EXPECT_TRUE(bool(*view));
+}
+
+// A mesh with more records than one texel buffer holds gets an error that
+// names the records and the device limit, before any view is created
+// (without the check, vkCreateBufferView would be called out of its
+// limits: a validation message, or a view that reads past its end).
+TEST_F(VkTest, TexelViewRefusesMoreRecordsThanTheDeviceHolds) {
+    auto buf = vk::Buffer::create(*device, 64, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::Upload, "test");
+    ASSERT_TRUE(buf.ok()) << buf.error().message;
+    const VkDeviceSize too_many = VkDeviceSize(device->limits().maxTexelBufferElements) + 1;
+    auto view = vk::create_texel_view(*device, *buf, VK_FORMAT_R32G32B32A32_SFLOAT, too_many, "the test's records");
+    ASSERT_FALSE(view.ok());
+    EXPECT_NE(view.error().message.find("the test's records: " + std::to_string(too_many)), std::string::npos)
+        << view.error().message;
+    EXPECT_NE(view.error().message.find("maxTexelBufferElements"), std::string::npos) << view.error().message;
+}
+
+}  // namespace ptvk::test
