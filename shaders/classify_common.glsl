@@ -92,6 +92,45 @@ float pick(vec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? 
 int ternary(float c, float tol) { return abs(c) <= tol ? 1 : (c > 0.0 ? 2 : 0); }
 
 
+#if PT_WRITE_THICK
+// Whether a fan of class 1 to 3 has a piece (T, u, v) whose thick vertex
+// lies within two of the rasteriser's sub-pixel steps of the piece's
+// outline edge uv (PT_SLIVER_FAN). Each of the three points moves by up to
+// half a step on each axis when the rasteriser snaps it, so the coverage of
+// such a sliver (and of the neighbour whose outline runs along its spoke,
+// a mesh edge) is the snapped geometry's, not the float one's; the
+// silhouette draw's fragments choose their piece on float positions, and
+// there that can give a pixel to the sliver that the neighbour's snapped
+// outline leaves out, and the neighbour's share of the ray is lost (Spx's
+// golden view: a piece 0.0024 px high, one pixel 7e-3 dark in alpha). The
+// silhouette draw draws such a tet's fan triangles instead, whose coverage
+// is the rasteriser's own, as the fans' is. The outline edges per class:
+// 1 ab, bc, ca; 2 ac, cb, bd, da; 3 ac, cb (T on ba). Window pixels.
+bool sliver_fan(uint cls, vec2 T, vec2 pa, vec2 pb, vec2 pc, vec2 pd) {
+    const vec2 px = 1.0 / frame.pixel_ray.xy;  // pixels per NDC unit
+    const vec2 t = T * px, a = pa * px, b = pb * px, c = pc * px, d = pd * px;
+    const bool c1 = cls == 1u, c2 = cls == 2u;
+    vec2 u[4], v[4];
+    u[0] = a;
+    v[0] = c1 ? b : c;
+    u[1] = c1 ? b : c;
+    v[1] = c1 ? c : b;
+    u[2] = c1 ? c : c2 ? b : c;
+    v[2] = c1 ? a : c2 ? d : b;
+    u[3] = c2 ? d : u[2];
+    v[3] = c2 ? a : v[2];
+    // height = |[u - t x v - t]| / |v - u| < 2 steps, squared.
+    const float steps2 = 4.0 / (float(frame.subpixel_steps) * float(frame.subpixel_steps));
+    bool thin = false;
+    for (int k = 0; k < 4; ++k) {
+        const vec2 e = v[k] - u[k];
+        const float twice_area = cross2(u[k] - t, v[k] - t);
+        thin = thin || twice_area * twice_area < steps2 * dot(e, e);
+    }
+    return cls >= 1u && cls <= 3u && thin;
+}
+#endif
+
 void main() {
     const uint tet = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);
     if (tet >= frame.classified_count) return;
@@ -111,6 +150,7 @@ void main() {
     uint slot;                                 // counter slot: class, 0, 5 or PT_COUNTER_TRANSPARENT
 #if PT_WRITE_THICK
     vec4 thick_clip = vec4(0.0), thick_ray = vec4(0.0);
+    bool sliver = false;
 #endif
     vec4 clip[4];
     vec2 p[4];
@@ -242,6 +282,7 @@ void main() {
             const float r = thick_clip.w * inv_wb;
             const float sf = first_is_front ? s0 : s1, sb = first_is_front ? s1 : s0;
             thick_ray = vec4(sf, sb * r, abs(dz) * inv_wb, r);
+            sliver = sliver_fan(cls, thick_clip.xy / thick_clip.w, pa, pb, pc, pd);
 #endif
         }
     }
@@ -251,8 +292,9 @@ void main() {
     out_thick_clip = thick_clip;
     out_thick_ray = thick_ray;
     // The CPU counts the classes from these (the indexed draw reads them
-    // back anyway): the case word, or the counter slot of a tet not drawn.
-    out_case = slot >= 1u && slot <= 4u ? floatBitsToUint(geom.w) & 0xffffu : slot;
+    // back anyway): the case word with PT_SLIVER_FAN, or the counter slot
+    // of a tet not drawn.
+    out_case = slot >= 1u && slot <= 4u ? (floatBitsToUint(geom.w) & 0xffffu) | (sliver ? PT_SLIVER_FAN : 0u) : slot;
 #else
     count_class(slot);
 #endif

@@ -18,8 +18,14 @@
 //                           at T, as the fan's one triangle T c d), the
 //                           first vertex of each of its triangles (the
 //                           provoking vertex), with the tet's fan as flats
-//   V + T <= id             corner (id - V - T) % 4 of near-plane tet
-//                           (id - V - T) / 4 (near_plane_corner.glsl).
+//   V + T <= id < V + 5T    corner (id - V - T) % 4 of near-plane tet
+//                           (id - V - T) / 4 (near_plane_corner.glsl)
+//   V + 5T <= id            piece (id - V - 5T) % 4 of sliver-fan tet
+//                           (id - V - 5T) / 4 (PT_SLIVER_FAN): placed at T,
+//                           the first vertex of that fan triangle, with
+//                           only that piece as flats, so the rasteriser
+//                           covers the piece and the fragment stage, finding
+//                           one piece, interpolates it as the fan would.
 // The outline corners, per class ((a, b, c, d) the case's permutation):
 // class 1 a b c a (3 pieces), class 2 a c b d (4), class 3 a c b (2, T on
 // ab), class 4 c d (1) - fan_vertex.glsl's slots 1 to 4.
@@ -46,15 +52,19 @@ float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1
 void main() {
     const uint id = uint(gl_VertexIndex);
     const uint thin = frame.vertex_count, near_first = frame.vertex_count + frame.tet_count;
+    const uint piece_first = near_first + 4u * frame.tet_count;
     v_near_tet = PT_NO_NEAR_TET;
     v_thick = v_thick_ray = v_inv_area = vec4(0.0);
     for (int k = 0; k < 4; ++k) v_corner[k] = vec4(0.0);
-    if (id >= near_first) {
+    if (id >= near_first && id < piece_first) {
         if (NEAR_PATH) near_plane_corner((id - near_first) >> 2u, (id - near_first) & 3u);
         else gl_Position = vec4(2.0, 2.0, 0.0, 1.0);  // never drawn: the frame has no class-5 tet
     } else {
-        const bool per_tet = id >= thin;
-        const uint t = per_tet ? id - thin : 0u;
+        // A piece vertex takes the per-tet path with its tet's fan cut
+        // down to its piece (llvmpipe runs every branch under a mask, so a
+        // branch of its own would cost every vertex batch its loads).
+        const bool per_tet = id >= thin, piece = id >= piece_first;
+        const uint t = piece ? (id - piece_first) >> 2u : per_tet ? id - thin : 0u;
         const uint word = floatBitsToUint(imageLoad(geom_image, tet_texel(t)).w);
         const uvec4 ids = mesh_tet(t);
         // One statement places a mesh vertex and a tet's corner a, so the
@@ -67,12 +77,16 @@ void main() {
             const vec2 T = tc.xy / tc.w;
             const uint cls = clamp(case_class(word), 1u, 4u);
             // Class 4 (a and b on one pixel point, within the zero test):
-            // the fan's one triangle T c d, T at the front of the two.
-            if (cls == 4u) gl_Position = tc;
+            // the fan's one triangle T c d, T at the front of the two; a
+            // sliver fan's piece: its fan triangle, at T too.
+            if (cls == 4u || piece) gl_Position = tc;
             // Outline corner k is case vertex (packed >> 2k) & 3: a b c a,
-            // a c b d, a c b b, c d d d.
-            const uint packed = uvec4(0x24u, 0xD8u, 0x58u, 0xFEu)[cls - 1u];
-            const uint pieces = uvec4(3u, 4u, 2u, 1u)[cls - 1u];
+            // a c b d, a c b b, c d d d; piece k: corners k and k + 1.
+            const uint outline = uvec4(0x24u, 0xD8u, 0x58u, 0xFEu)[cls - 1u];
+            const uint k = (id - piece_first) & 3u;
+            const uint packed = piece ? ((outline >> (2u * k)) & 3u) | (((outline >> (2u * ((k + 1u) & 3u))) & 3u) << 2u)
+                                      : outline;
+            const uint pieces = piece ? 1u : uvec4(3u, 4u, 2u, 1u)[cls - 1u];
             v_thick = vec4(T, corner_h(tc), tr.x);
             v_thick_ray = vec4(tr.yzw, 0.0);
             vec2 d[4];

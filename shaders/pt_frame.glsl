@@ -18,6 +18,6 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     uint vertex_count;
     uint classified_count;
     uint grid_shift;
-    uint frame_pad2;
+    uint subpixel_steps;
     vec4 tf_constant;
 } frame;

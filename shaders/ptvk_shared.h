@@ -28,6 +28,7 @@ struct mat4 { vec4 c[4]; };
 //   [0..2]  class: 0 = discard (not realisable, or more than two zero tests),
 //           1..4 as in the paper's Figure 3
 //   [3..5]  fan vertex count: class 1 -> 5, 2 -> 6, 3 -> 4, 4 -> 3
+//   [6]     never in the table: PT_SLIVER_FAN (below)
 //   [8..15] vertex permutation (a, b, c, d), 2 bits each: a | b<<2 | c<<4 | d<<6
 // Meaning of the permutation, per class:
 //   class 1: d projects strictly inside triangle abc.       fan: T, a, b, c, a
@@ -40,6 +41,12 @@ PTVK_CONST uint PT_CLASS_MASK = 7u;
 PTVK_CONST uint PT_FAN_SHIFT = 3u;
 PTVK_CONST uint PT_FAN_MASK = 7u;
 PTVK_CONST uint PT_ORDER_SHIFT = 8u;
+// Set by the classification in the case word it hands the CPU (the case
+// image, not PT_GEOM) when the tet's fan (class 1 to 3) has a piece whose
+// thick vertex lies within two of the rasteriser's sub-pixel steps of its
+// outline edge: the silhouette draw then draws that tet's fan triangles,
+// not its outline (FanIndexStream.hpp, fan_silhouette_vertex.glsl).
+PTVK_CONST uint PT_SLIVER_FAN = 64u;
 
 // ---------------------------------------------------------------- records
 // The classification pass writes, per tet, one texel of each image (colour
@@ -174,14 +181,14 @@ struct PtFrame {
     // The eye-space ray through a pixel, for the fan fragments (see
     // fan_common.glsl): ndc = gl_FragCoord.xy * pixel_ray.xy - 1, and the
     // ray per unit of view depth is ((ndc + ray_offset.xy) * ray_offset.zw, -1).
-    vec4 pixel_ray;     // xy = 2 / framebuffer size, zw unused
+    vec4 pixel_ray;     // xy = 2 / framebuffer size (NDC per pixel), zw unused
     vec4 ray_offset;    // xy = (P20, P21), zw = (1/P00, 1/P11) or 0 if orthographic
     vec4 tf_texcoord;   // TF texture coordinate of u in [0, 1]: u * x + y, texel centres (x = (n-1)/n, y = 0.5/n)
     vec4 tf_cull;       // x = TF texels - 1, z = margin in texels, y and w unused (ClassifyPass's TF_CULL says whether to cull)
     uint vertex_count;  // mesh vertices: the first ids of the indexed fan draw (fan_indexed.vert)
     uint classified_count;  // tets the classification covers (device ids 0..n-1; <= tet_count)
     uint grid_shift;    // log2 grid_width: the grid is a power of two wide, so a tet's texel is a shift and a mask
-    uint frame_pad2;
+    uint subpixel_steps;  // 2^subPixelPrecisionBits: the rasteriser snaps vertices to 1 / subpixel_steps of a pixel
     vec4 tf_constant;   // every TF texel when they are all equal (rgb colour, a = tau): FanPass's kConstantTf variant reads this, not the texture
 };
 

@@ -7,9 +7,10 @@ namespace ptvk {
 namespace {
 
 // Visits `order`: a near-plane tet writes its two corner triangles, a tet
-// of class 1 to 4 what `per_class(cls, T, a, b, c, d, tri)` writes with
+// of class 1 to 4 what `per_class(word, a, b, c, d, tri)` writes with
 // tri(u, v) = the triangle (T, u, v), T = V + t (the thick or provoking
-// vertex); (a, b, c, d) are the case's permutation of its vertices.
+// vertex), or tri(u, v, k) = (V + 5T + 4t + k, u, v) (a sliver fan's piece
+// k); (a, b, c, d) are the case's permutation of its vertices.
 template <class PerClass>
 std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                             std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out,
@@ -29,14 +30,14 @@ std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uin
         if (cls < 1 || cls > 4) continue;
         const Tet& ids = tets[t];
         auto vertex = [&](std::uint32_t k) { return ids[(word >> (sh::PT_ORDER_SHIFT + 2 * k)) & 3u]; };
-        const std::uint32_t T = vertex_count + t;
-        auto tri = [&](std::uint32_t u, std::uint32_t v) {
-            out[0] = T;
+        const std::uint32_t T = vertex_count + t, pieces = vertex_count + 5 * tet_count + 4 * t;
+        auto tri = [&](std::uint32_t u, std::uint32_t v, int piece = -1) {
+            out[0] = piece < 0 ? T : pieces + std::uint32_t(piece);
             out[1] = u;
             out[2] = v;
             out += 3;
         };
-        per_class(cls, vertex(0), vertex(1), vertex(2), vertex(3), tri);
+        per_class(word, vertex(0), vertex(1), vertex(2), vertex(3), tri);
     }
     return static_cast<std::uint32_t>(out - begin);
 }
@@ -46,9 +47,9 @@ std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uin
 std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                 std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
     return write_indices(order, case_words, tets, vertex_count, out,
-                         [](std::uint32_t cls, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                         [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                             auto& tri) {
-                             switch (cls) {
+                             switch (word & shared::PT_CLASS_MASK) {
                              case 1: tri(a, b); tri(b, c); tri(c, a); break;
                              case 2: tri(a, c); tri(c, b); tri(b, d); tri(d, a); break;
                              case 3: tri(a, c); tri(c, b); break;
@@ -59,10 +60,20 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
 
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    // The first vertex V + t is the provoking vertex at corner a (class 4: T).
+    // The first vertex V + t is the provoking vertex at corner a (class 4:
+    // T); a sliver fan's pieces have their own, at T.
     return write_indices(order, case_words, tets, vertex_count, out,
-                         [](std::uint32_t cls, std::uint32_t, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                         [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                             auto& tri) {
+                             const std::uint32_t cls = word & shared::PT_CLASS_MASK;
+                             if ((word & shared::PT_SLIVER_FAN) && cls <= 3) {
+                                 switch (cls) {
+                                 case 1: tri(a, b, 0); tri(b, c, 1); tri(c, a, 2); break;
+                                 case 2: tri(a, c, 0); tri(c, b, 1); tri(b, d, 2); tri(d, a, 3); break;
+                                 default: tri(a, c, 0); tri(c, b, 1); break;  // class 3
+                                 }
+                                 return;
+                             }
                              switch (cls) {
                              case 1: tri(b, c); break;
                              case 2: tri(c, b); tri(b, d); break;

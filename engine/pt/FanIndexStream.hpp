@@ -22,6 +22,12 @@
 //   class 3 (outline acb):        P c b                        1
 //   class 4 (outline acd):        P c d                        1
 //   class 5:                      as above                     2
+// except a tet whose case word has PT_SLIVER_FAN (a piece thinner than the
+// rasteriser's snap, classify_common.glsl): it writes its fan triangles,
+// each with a provoking vertex of its own, piece k's P_k = V + 5T + 4t + k,
+// placed at T and carrying only that piece:
+//   class 1: P0 a b, P1 b c, P2 c a;  class 2: P0 a c, P1 c b, P2 b d,
+//   P3 d a;  class 3: P0 a c, P1 c b.
 #pragma once
 
 #include "mesh/TetMesh.hpp"
@@ -31,8 +37,22 @@
 
 namespace ptvk {
 
-// Most indices one tet can take (class 2), in the fan and the silhouette.
+// Most indices one tet can take (class 2), in the fan and the silhouette
+// (a sliver fan's tet takes kFanIndicesPerTet there too).
 inline constexpr std::uint32_t kFanIndicesPerTet = 12, kSilhouetteIndicesPerTet = 6;
+
+// Vertex ids the silhouette draw uses for V mesh vertices and T tets: the
+// mesh, the tets' provoking vertices, the near-plane corners and the sliver
+// fans' piece vertices (the indexed fan draw uses the first 5T + V).
+inline std::uint64_t silhouette_vertex_ids(std::uint32_t vertex_count, std::uint32_t tet_count) {
+    return std::uint64_t(vertex_count) + 9ull * tet_count;
+}
+
+// The most indices the silhouette draw writes for `tets` tets of which
+// `slivers` have PT_SLIVER_FAN (those at their full fan).
+inline std::uint64_t silhouette_index_capacity(std::uint64_t tets, std::uint64_t slivers) {
+    return kSilhouetteIndicesPerTet * (tets - slivers) + kFanIndicesPerTet * slivers;
+}
 
 // Writes the triangles of the tets in `order` (back to front) into `out`,
 // which holds at least kFanIndicesPerTet * order.size() entries, and returns
@@ -43,7 +63,7 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
                                 std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
 
 // The same for the silhouette draw: `out` holds at least
-// kSilhouetteIndicesPerTet * order.size() entries.
+// silhouette_index_capacity entries.
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
 

@@ -1,5 +1,6 @@
 #include "render/FanPass.hpp"
 
+#include "pt/FanIndexStream.hpp"
 #include "pt/SharedLayout.hpp"
 #include "render/SceneInputs.hpp"
 #include "vk/Sync.hpp"
@@ -67,9 +68,12 @@ Result<FanPass> FanPass::create(const PassContext& ctx) {
             return Error{"the raster baseline needs vertexPipelineStoresAndAtomics, which '" + dev.info().name +
                          "' lacks"};
         // One clip position per vertex id of the draw (fan slots, or the
-        // indexed draw's mesh, thick and near-plane ids).
-        const VkDeviceSize ids = ctx.indexed() ? VkDeviceSize(ctx.vertex_count) + 5ull * ctx.tet_count
-                                            : VkDeviceSize(ctx.tet_count) * sh::PT_FAN_SLOTS;
+        // indexed draw's mesh, thick and near-plane ids, and the silhouette
+        // draw's sliver-fan pieces: FanIndexStream.hpp).
+        const VkDeviceSize ids = ctx.draw == DrawPath::Silhouette
+                                     ? silhouette_vertex_ids(ctx.vertex_count, ctx.tet_count)
+                                 : ctx.indexed() ? VkDeviceSize(ctx.vertex_count) + 5ull * ctx.tet_count
+                                                 : VkDeviceSize(ctx.tet_count) * sh::PT_FAN_SLOTS;
         PTVK_TRY(p.capture_, vk::Buffer::create(dev, ids * 16,
                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                                 vk::MemoryUse::DeviceLocal, "baseline"));

@@ -42,6 +42,10 @@ struct FrameStats {
     // plane, [6] transparent (left out: scalar interval in a zero-opacity
     // run of the TF).
     std::array<std::uint32_t, 8> per_class{};
+    // Silhouette draw: the tets drawn as their fan triangles, not their
+    // outline, for a piece thinner than the rasteriser's snap
+    // (PT_SLIVER_FAN in ptvk_shared.h); 0 in the other draws.
+    std::uint32_t sliver_fans = 0;
     std::string sorter;
     std::string draw_path;  // "indexed", "silhouette" or "pull" (render.draw; gpu-radix always pulls)
     std::string draw_variant;  // the fan pipeline the frame drew with (FanPass::variant_name)

@@ -16,6 +16,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
             {"visible", st.visible},
             {"classified", st.classified},
             {"classes", classes},
+            {"sliver_fans", st.sliver_fans},
             {"sorter", st.sorter},
             {"draw_path", st.draw_path},
             {"draw_variant", st.draw_variant},

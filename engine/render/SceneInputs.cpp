@@ -248,6 +248,7 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     f.psi_size = scene.render.psi_size;
     f.clip_planes = {float(cam.near_plane), float(cam.far_plane), 0.0f, 0.0f};
     f.pixel_ray = {float(2.0 / scene.image.width), float(2.0 / scene.image.height), 0.0f, 0.0f};
+    f.subpixel_steps = 1u << std::min(ctx.dev().limits().subPixelPrecisionBits, 16u);
     if (!cam.ortho)
         f.ray_offset = {float(cam.proj[2][0]), float(cam.proj[2][1]), float(1.0 / cam.proj[0][0]),
                         float(1.0 / cam.proj[1][1])};

@@ -159,7 +159,15 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
         // words (class bits, or the slot of a tet left out) are read here.
         case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);  // the first `count` texels
         st.per_class = {};
-        for (std::uint32_t i = 0; i < count; ++i) ++st.per_class[case_host_[i] & sh::PT_CLASS_MASK];
+        std::uint32_t slivers = 0;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            ++st.per_class[case_host_[i] & sh::PT_CLASS_MASK];
+            slivers += (case_host_[i] & sh::PT_SLIVER_FAN) != 0;
+        }
+        if (silhouette_) {
+            st.sliver_fans = slivers;
+            PTVK_CHECK_OK(reserve_indices(ctx, silhouette_index_capacity(count, slivers)));
+        }
     } else {
         classify.counters().read(st.per_class.data(), sizeof(st.per_class));
     }
@@ -190,6 +198,18 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     }
     st.upload_ms = ms_since(t0);
     return list;
+}
+
+// The silhouette draw's index stream holds kSilhouetteIndicesPerTet per
+// tet, and grows when a frame's sliver fans (which write their full fan)
+// need more; the last frame's draw is done (submit_and_wait).
+Result<void> SortStage::reserve_indices(const PassContext& ctx, std::uint64_t indices) {
+    if (indices * 4 <= index_stream_.size()) return success();
+    const std::uint64_t most = std::uint64_t(ctx.tet_count) * kFanIndicesPerTet;
+    const std::uint64_t grown = std::min(most, indices + indices / 32);  // room for a few more next frame
+    PTVK_TRY(index_stream_, vk::Buffer::create(ctx.dev(), grown * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                               vk::MemoryUse::Upload, "draw"));
+    return success();
 }
 
 // One indexed indirect command per chunk of PT_FAN_CHUNK visible tets

@@ -70,6 +70,7 @@ private:
     Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                    FrameStats& st);
     std::uint32_t write_fan_commands(std::uint32_t visible);
+    Result<void> reserve_indices(const PassContext& ctx, std::uint64_t indices);
 
     std::unique_ptr<Sorter> sorter_;
     GpuRadixSorter* gpu_sorter_ = nullptr;  // sorter_, when it is the device sort

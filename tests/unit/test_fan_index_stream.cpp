@@ -76,6 +76,39 @@ TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
     EXPECT_EQ(one, 7u);
 }
 
+// A tet whose case word has PT_SLIVER_FAN writes its fan triangles in the
+// silhouette draw, each from its own piece vertex V + 5T + 4t + k (at T):
+// the rasteriser then covers each piece as the fan draw does.
+TEST(FanIndexStream, SliverFansGetTheirFanTrianglesInTheSilhouetteDraw) {
+    FiveClasses c;
+    const std::uint32_t V = c.V, T = c.T, P = V + 5 * T;
+    for (std::uint32_t t : {0u, 1u, 2u, 3u}) c.words[t] |= shared::PT_SLIVER_FAN;
+    std::vector<std::uint32_t> out(silhouette_index_capacity(c.order.size(), 4), 0xdeadbeef);
+    ASSERT_EQ(out.size(), 6u + 4u * 12u);  // an upper bound: the class-4 tet writes one triangle
+    const std::uint32_t n = write_silhouette_indices(c.order, c.words.data(), c.tets, V, out.data());
+    const std::vector<std::uint32_t> want = {
+        // tet 4, near plane: no sliver bit, as before
+        V + T + 16, V + T + 17, V + T + 18, V + T + 16, V + T + 18, V + T + 19,
+        // tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): pieces a c, c b, b d, d a
+        P + 4, 23, 21, P + 5, 21, 22, P + 6, 22, 20, P + 7, 20, 23,
+        // tet 0, class 1, (a, b, c) = (10, 11, 12): pieces a b, b c, c a
+        P + 0, 10, 11, P + 1, 11, 12, P + 2, 12, 10,
+        // tet 3, class 4: its one triangle is its fan already (T c d)
+        V + 3, 40, 41,
+        // tet 2, class 3, (a, b, c) = (31, 30, 33): pieces a c, c b
+        P + 8, 31, 33, P + 9, 33, 30};
+    EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
+    EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
+    EXPECT_EQ(silhouette_vertex_ids(V, T), std::uint64_t(P + 4 * T)) << "every piece id is below the id count";
+    // The fan draw ignores the bit.
+    std::vector<std::uint32_t> fan(c.order.size() * kFanIndicesPerTet);
+    const FiveClasses plain;
+    std::vector<std::uint32_t> plain_fan(fan.size());
+    EXPECT_EQ(write_fan_indices(c.order, c.words.data(), c.tets, V, fan.data()),
+              write_fan_indices(plain.order, plain.words.data(), plain.tets, V, plain_fan.data()));
+    EXPECT_EQ(fan, plain_fan);
+}
+
 TEST(FanIndexStream, EmptyOrderWritesNothing) {
     const std::vector<Tet> tets = {{0, 1, 2, 3}};
     const std::uint32_t w = 1;

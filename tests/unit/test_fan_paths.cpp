@@ -13,6 +13,7 @@
 #include "pt/FanIndexStream.hpp"
 
 #include <algorithm>
+#include <random>
 
 #include <cmath>
 
@@ -101,6 +102,76 @@ TEST_F(VkTest, EveryFanDrawDrawsTheSameImage) {
             EXPECT_NEAR(rmse(other->pixels, ref->pixels), e_pull, 1e-6) << what;
         }
     }
+}
+
+// Pairs of tets, one per 8-pixel cell of a 128^2 orthographic view (one
+// world unit a pixel, looking down -z): A = (a, b, c, d) with d projecting
+// a hair inside its outline edge bc (a piece d b c 0.0003 to 0.0043 px
+// high, at the scale of the rasteriser's 1/256-pixel snap) and d raised
+// above the plane abc, and B = (b, c, d, e) across the face bcd with e
+// beyond bc. Face bcd is seen almost edge-on: the two tets' thicknesses
+// change by hundreds per pixel near it, and which of them a pixel there
+// belongs to is the snapped geometry's decision.
+TetMesh sliver_pairs() {
+    std::mt19937 rng(20261217);
+    auto uniform = [&] { return double(rng() >> 8) / double(1u << 24); };  // [0, 1), the same on every library
+    TetMesh m;
+    std::vector<double> s;
+    for (int cy = 0; cy < 16; ++cy)
+        for (int cx = 0; cx < 16; ++cx) {
+            const glm::dvec2 o(cx * 8.0, cy * 8.0);
+            const glm::dvec2 b = o + glm::dvec2(1.0 + uniform(), 4.0 + uniform());
+            const glm::dvec2 c = o + glm::dvec2(7.0 + 0.5 * uniform(), 4.0 + uniform());
+            const glm::dvec2 n = glm::normalize(glm::dvec2(b.y - c.y, c.x - b.x));
+            const glm::dvec2 a = 0.5 * (b + c) - 3.5 * n;
+            const double t = 0.25 + 0.5 * uniform(), height = 0.0003 + 0.004 * uniform();
+            const glm::dvec2 d = b + t * (c - b) - height * n;
+            const glm::dvec2 e = 0.5 * (b + c) + 3.0 * n;
+            const double zd = 1.0 + uniform(), ze = 0.5 * uniform();
+            const auto base = static_cast<std::uint32_t>(m.positions.size());
+            for (const auto& [p, z] : {std::pair{a, 0.0}, {b, 0.0}, {c, 0.0}, {d, zd}, {e, ze}}) {
+                m.positions.push_back({p.x, p.y, z});
+                s.push_back(0.3 * z);
+            }
+            m.tets.push_back({base, base + 1, base + 2, base + 3});
+            m.tets.push_back({base + 1, base + 2, base + 3, base + 4});
+        }
+    m.add_scalar("z", std::move(s));
+    return m;
+}
+
+// The silhouette draw draws a tet whose fan has a piece thinner than the
+// snap as its fan triangles (PT_SLIVER_FAN), so the rasteriser covers its
+// pieces as it covers the neighbour's outline, as in the fan draw. Choosing
+// the piece on float positions instead (the outline for every tet) put
+// pixels in slivers whose neighbour the snapped outline left out: 0.03 to
+// 0.21 off the indexed fans' image at a few pixels of this mesh.
+TEST_F(VkTest, SilhouetteDrawsSliverFansAsTheFans) {
+    const TetMesh mesh = sliver_pairs();
+    Scene s = basic_scene(128, 128, Colouring::Average);
+    s.tf.points = {{0.0, {1.0, 0.5, 0.2}, 0.4}, {1.0, {1.0, 0.5, 0.2}, 0.4}};
+    s.camera.projection = Projection::Orthographic;
+    s.camera.eye = glm::dvec3(64.0, 64.0, 10.0);
+    s.camera.target = glm::dvec3(64.0, 64.0, 0.0);
+    s.camera.ortho_height = 128.0;
+    s.camera.near_plane = 1.0;
+    s.camera.far_plane = 30.0;
+    s.render.draw = DrawPath::Indexed;
+    auto fans = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(fans.ok()) << fans.error().message;
+    s.render.draw = DrawPath::Silhouette;
+    auto outlines = render_scene_once(*device, mesh, s);
+    ASSERT_TRUE(outlines.ok()) << outlines.error().message;
+    EXPECT_EQ(outlines->stats.per_class, fans->stats.per_class);
+    EXPECT_EQ(outlines->stats.sliver_fans, 512u) << "both tets of every pair have the sliver d b c";
+    EXPECT_EQ(fans->stats.sliver_fans, 0u);
+    EXPECT_LT(max_abs_diff(outlines->pixels, fans->pixels), 5e-3);
+    // A mesh of ordinary cells has next to none: the outlines stay the draw.
+    Scene g = basic_scene(64, 64, Colouring::Average);
+    g.render.draw = DrawPath::Silhouette;
+    auto grid = render_scene_once(*device, blob_grid(), g);
+    ASSERT_TRUE(grid.ok()) << grid.error().message;
+    EXPECT_LT(grid->stats.sliver_fans, grid->stats.visible / 100) << grid->stats.visible << " visible";
 }
 
 // A camera inside the mesh: near-plane (class 5) tets go through the
