@@ -82,11 +82,12 @@ enum class Colouring { Average, Preintegrated };
 const char* colouring_name(Colouring c);
 enum class FramebufferFormat { Rgba32f, Rgba16f };
 // How the fan draw gets its vertices (engine/render/PtRenderer.hpp):
-// "indexed" draws an index stream the CPU writes after the sort over
-// vertices the classification precomputes (about 145 device B/tet);
-// "silhouette" draws the same way but only each tet's projected outline
-// (1 or 2 triangles instead of 1 to 4), its fragments finding their piece
-// of the fan themselves (shaders/fan_silhouette_vertex.glsl); "pull"
+// "silhouette", the default, draws an index stream the CPU writes after the
+// sort over vertices the classification precomputes, with only each tet's
+// projected outline (1 or 2 triangles instead of 1 to 4), its fragments
+// finding their piece of the fan themselves
+// (shaders/fan_silhouette_vertex.glsl; about 121 device B/tet); "indexed"
+// draws the paper's fan triangles the same way (about 145); "pull"
 // rebuilds every fan vertex in the vertex stage from the sorted order (the
 // lean path, under 64 B/tet). The device sort (gpu-radix) always pulls.
 enum class DrawPath { Silhouette, Indexed, Pull };
@@ -102,7 +103,7 @@ struct RenderOptions {
     // Zero test tolerance of the classification, relative to the squared
     // projected size of the tet (see shaders/classify.frag).
     double zero_tolerance = 1e-6;
-    DrawPath draw = DrawPath::Indexed;
+    DrawPath draw = DrawPath::Silhouette;
     // Leave out, in the classification, every tet whose scalar interval
     // lies in a run of the TF where tau is zero (it contributes exactly
     // nothing); reported as "transparent".

@@ -132,11 +132,12 @@ endforeach()
 # alpha in [0, 1] and stay within its stated bound of the exact reference.
 add_test(NAME stress_suite COMMAND $<TARGET_FILE:ptvk> stress --validate -o ${CMAKE_CURRENT_BINARY_DIR}/stress.json)
 set_tests_properties(stress_suite PROPERTIES LABELS "stress;cli;vulkan;slow" ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
-# The same suite through the silhouette draw, whose fragments interpolate the
-# fan themselves (the default is the indexed draw).
-add_test(NAME stress_suite_silhouette COMMAND $<TARGET_FILE:ptvk> stress --draw silhouette --validate
-         -o ${CMAKE_CURRENT_BINARY_DIR}/stress_silhouette.json)
-set_tests_properties(stress_suite_silhouette PROPERTIES LABELS "stress;cli;vulkan;slow" ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
+# The same suite through the indexed draw, the paper's fan triangles (the
+# default is the silhouette draw, whose fragments interpolate the fan
+# themselves).
+add_test(NAME stress_suite_indexed COMMAND $<TARGET_FILE:ptvk> stress --draw indexed --validate
+         -o ${CMAKE_CURRENT_BINARY_DIR}/stress_indexed.json)
+set_tests_properties(stress_suite_indexed PROPERTIES LABELS "stress;cli;vulkan;slow" ENVIRONMENT "${REF_ENV}" TIMEOUT 600)
 ptvk_cli(stress_bad_draw fail "--draw: must be one of silhouette, indexed, pull, got 'fans'" stress --draw fans)
 ptvk_cli(stress_no_match fail "no stress case matches" stress --filter no-such-case)
 

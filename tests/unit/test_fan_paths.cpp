@@ -195,14 +195,14 @@ TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
     }
 }
 
-// The indexed draw is the default; the pulled one builds neither the index
+// The silhouette draw is the default; the pulled one builds neither the index
 // stream nor the thick vertices, the two index-stream draws no order
 // buffer or static fan pattern, and the silhouette's index stream holds
 // half the indices.
 TEST_F(VkTest, EachFanDrawCreatesOnlyItsOwnResources) {
     const TetMesh mesh = blob_grid();
     Scene s = basic_scene(16, 16, Colouring::Average);
-    EXPECT_EQ(s.render.draw, DrawPath::Indexed);
+    EXPECT_EQ(s.render.draw, DrawPath::Silhouette);
     auto has = [](const std::vector<std::string>& names, const char* n) {
         return std::find(names.begin(), names.end(), n) != names.end();
     };

@@ -82,7 +82,7 @@ TEST(SceneNames, AbsentKeysKeepTheDefaults) {
     ASSERT_TRUE(s.ok()) << s.error().message;
     EXPECT_EQ(s->render.colouring, Colouring::Average);
     EXPECT_EQ(s->render.framebuffer, FramebufferFormat::Rgba32f);
-    EXPECT_EQ(s->render.draw, DrawPath::Indexed);
+    EXPECT_EQ(s->render.draw, DrawPath::Silhouette);
     EXPECT_EQ(s->camera.projection, Projection::Perspective);
     EXPECT_EQ(s->mesh.options.higher_order, HigherOrder::Corners);
     EXPECT_EQ(s->mesh.options.non_finite, MeshLoadOptions::NonFinite::Error);
