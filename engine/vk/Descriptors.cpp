@@ -40,35 +40,30 @@ Result<DescriptorSet> DescriptorSet::create(Device& device, VkDescriptorSetLayou
     return s;
 }
 
-void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize range) {
-    VkDescriptorBufferInfo bi{buffer, 0, range};
+void DescriptorSet::write(std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
+                          const VkDescriptorImageInfo* image, const VkBufferView* texels) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;
     w.dstBinding = binding;
     w.descriptorCount = 1;
     w.descriptorType = type;
-    w.pBufferInfo = &bi;
+    w.pBufferInfo = buffer;
+    w.pImageInfo = image;
+    w.pTexelBufferView = texels;
     vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
+}
+
+void DescriptorSet::write_buffer(std::uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize range) {
+    const VkDescriptorBufferInfo bi{buffer, 0, range};
+    write(binding, type, &bi, nullptr, nullptr);
 }
 
 void DescriptorSet::write_texel_buffer(std::uint32_t binding, VkBufferView view) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set_;
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-    w.pTexelBufferView = &view;
-    vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
+    write(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, nullptr, nullptr, &view);
 }
 
 void DescriptorSet::write_image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info) {
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set_;
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = type;
-    w.pImageInfo = &info;
-    vkUpdateDescriptorSets(*device_, 1, &w, 0, nullptr);
+    write(binding, type, nullptr, &info, nullptr);
 }
 
 void DescriptorSet::write_storage_image(std::uint32_t binding, VkImageView view) {

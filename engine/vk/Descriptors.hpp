@@ -34,6 +34,9 @@ public:
     void write_sampled_image(std::uint32_t binding, VkImageView view, VkSampler sampler);
 
 private:
+    // One descriptor: exactly one of buffer, image and texels is given, as `type` needs.
+    void write(std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
+               const VkDescriptorImageInfo* image, const VkBufferView* texels);
     void write_image(std::uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo& info);
     Device* device_ = nullptr;
     DescriptorPoolHandle pool_;
