@@ -2,7 +2,8 @@
 // of a tet (Section 3.3, Figure 3) has 1 to 4 triangles around its thick
 // vertex T; together they cover exactly the tet's projected outline, which
 // takes fewer triangles: 1 for classes 1, 3 and 4, 2 for class 2
-// (FanIndexStream.hpp, write_silhouette_indices). On llvmpipe the draw's
+// (FanIndexStream.hpp, write_silhouette_indices; a tet with a piece
+// thinner than the rasteriser's snap keeps its fan, below). On llvmpipe the draw's
 // front end (vertex fetch, clipping, triangle setup) is single-threaded and
 // each triangle shades its own partly covered 4x4 blocks, so half the
 // triangles, each twice as large, is most of the draw's cost.

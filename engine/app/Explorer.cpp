@@ -11,7 +11,8 @@
 // colouring or sorter rebuilds the renderer (RenderSetup::reconfigure: it
 // creates only what that scene needs); the mesh is loaded once. The
 // transfer function and its opacity scale change through
-// RenderSetup::set_transfer_function, which re-uploads only the 1D texture.
+// RenderSetup::set_transfer_function, which re-uploads the TF's texels and,
+// when the TF's transparent tets change, the tets in their new order.
 //
 // The scripted mode (--frames N) drives the same loop without waiting for
 // input, prints one line per frame and the final camera, and writes the last

@@ -26,10 +26,15 @@ static_assert(offsetof(PtFrame, tf_cull) == 304);
 static_assert(offsetof(PtFrame, vertex_count) == 320);
 static_assert(offsetof(PtFrame, classified_count) == 324);
 static_assert(offsetof(PtFrame, grid_shift) == 328);
+static_assert(offsetof(PtFrame, subpixel_steps) == 332);
 static_assert(offsetof(PtFrame, tf_constant) == 336);
 static_assert(sizeof(PtFrame) == 352);
 static_assert(shared::PT_CASE_COUNT == 81 && shared::PT_CASE_COUNT <= 21 * 4, "case table fits uvec4[21]");
 static_assert(shared::PT_ORDER_SHIFT + 8 <= shared::PT_CASE_INDEX_SHIFT, "case word fields must not overlap");
+static_assert((shared::PT_SLIVER_FAN & (shared::PT_CLASS_MASK | shared::PT_FAN_MASK << shared::PT_FAN_SHIFT)) == 0 &&
+                  shared::PT_SLIVER_FAN < 1u << shared::PT_ORDER_SHIFT,
+              "the sliver bit lies between the fan size and the permutation");
+static_assert(shared::PT_SLIVER_FAN > shared::PT_COUNTER_SLOTS, "no counter slot the case image carries has the bit");
 static_assert(shared::RADIX_TILE == shared::RADIX_WG * shared::RADIX_ITEMS);
 static_assert(shared::RADIX_BINS == 1u << shared::RADIX_BITS && 32 % shared::RADIX_BITS == 0);
 static_assert(shared::RADIX_BINS % shared::RADIX_WG == 0, "each invocation owns whole digits");

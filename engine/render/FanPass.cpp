@@ -67,18 +67,21 @@ Result<FanPass> FanPass::create(const PassContext& ctx) {
         if (!dev.features().vertexPipelineStoresAndAtomics)
             return Error{"the raster baseline needs vertexPipelineStoresAndAtomics, which '" + dev.info().name +
                          "' lacks"};
-        // One clip position per vertex id of the draw (fan slots, or the
-        // indexed draw's mesh, thick and near-plane ids, and the silhouette
-        // draw's sliver-fan pieces: FanIndexStream.hpp).
-        const VkDeviceSize ids = ctx.draw == DrawPath::Silhouette
-                                     ? silhouette_vertex_ids(ctx.vertex_count, ctx.tet_count)
-                                 : ctx.indexed() ? VkDeviceSize(ctx.vertex_count) + 5ull * ctx.tet_count
-                                                 : VkDeviceSize(ctx.tet_count) * sh::PT_FAN_SLOTS;
+        // One clip position per vertex id of the draw.
+        const VkDeviceSize ids = vertex_ids(ctx.draw, ctx.vertex_count, ctx.tet_count);
         PTVK_TRY(p.capture_, vk::Buffer::create(dev, ids * 16,
                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                                 vk::MemoryUse::DeviceLocal, "baseline"));
     }
     return p;
+}
+
+std::uint64_t FanPass::vertex_ids(DrawPath draw, std::uint32_t vertex_count, std::uint32_t tet_count) {
+    switch (draw) {
+    case DrawPath::Silhouette: return silhouette_vertex_ids(vertex_count, tet_count);
+    case DrawPath::Indexed: return std::uint64_t(vertex_count) + 5ull * tet_count;
+    default: return std::uint64_t(tet_count) * sh::PT_FAN_SLOTS;  // pull
+    }
 }
 
 void FanPass::add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const {

@@ -54,6 +54,10 @@ public:
     // Adds the fan draw (and the baseline's capture and redraw).
     static void declare(PassGraph& graph, const Scene& scene, DrawPath draw, bool opaque);
     static Result<FanPass> create(const PassContext& ctx);
+    // The vertex ids a draw uses for V mesh vertices and T tets: the pulled
+    // draw's fan slots, the indexed draw's mesh, thick and near-plane ids,
+    // and the silhouette's sliver-fan pieces too (FanIndexStream.hpp).
+    static std::uint64_t vertex_ids(DrawPath draw, std::uint32_t vertex_count, std::uint32_t tet_count);
     void add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const;
     void write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const;
     // The variant a frame with neither near-plane tets nor a far cut uses,

@@ -68,8 +68,8 @@ struct PtRenderer::Impl {
     void record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline);
 };
 
-// The classification grid, the storage-buffer range and the indexed draw's
-// vertex ids bound the mesh a device can render.
+// The classification grid, the texel-buffer and storage-buffer sizes and
+// the index-stream draws' vertex ids bound the mesh a device can render.
 Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
     vk::Device& dev = ctx.dev();
     const std::uint32_t tet_count = ctx.tet_count;
@@ -85,23 +85,26 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
         return Error{"the mesh has " + std::to_string(tet_count) + " tets, more than the " +
                      std::to_string(std::uint64_t(widest) * max_dim) + " a " + std::to_string(widest) + " x " +
                      std::to_string(max_dim) + " classification image holds"};
-    // Every per-tet array is bound as one storage buffer; the largest is the
-    // 16-byte tet records (the device sort's are 4 bytes per key).
+    const std::string sizes =
+        "the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(mesh.vertex_count()) + " vertices) ";
+    // The tet and vertex records are uniform texel buffers, one texel each.
+    const VkDeviceSize max_texels = dev.limits().maxTexelBufferElements;
+    if (tet_count > max_texels || mesh.vertex_count() > max_texels)
+        return Error{sizes + "has more records than the " + std::to_string(max_texels) + " texels '" +
+                     dev.info().name + "' holds in one texel buffer (maxTexelBufferElements)"};
+    // The per-tet storage buffers (the pulled draw's order, the device
+    // sort's keys) are 4 bytes a tet; the raster baseline's capture 16 a
+    // vertex id.
     const VkDeviceSize max_range = dev.limits().maxStorageBufferRange;
-    if (VkDeviceSize(tet_count) * sizeof(Tet) > max_range || VkDeviceSize(mesh.vertex_count()) * 16 > max_range)
-        return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(mesh.vertex_count()) +
-                     " vertices) needs storage buffers larger than the " + std::to_string(max_range) +
+    const std::uint64_t ids = FanPass::vertex_ids(ctx.draw, ctx.vertex_count, tet_count);
+    if (VkDeviceSize(tet_count) * 4 > max_range || (scene.render.raster_baseline && ids * 16 > max_range))
+        return Error{sizes + "needs storage buffers larger than the " + std::to_string(max_range) +
                      "-byte maxStorageBufferRange of '" + dev.info().name + "'"};
-    if (ctx.indexed()) {
-        // Vertex ids of the index stream: V mesh vertices, T thick vertices
-        // and 4 T near-plane corners (fan_indexed_vertex.glsl).
-        const std::uint64_t ids = std::uint64_t(ctx.vertex_count) + 5ull * tet_count;
-        if (ids > dev.limits().maxDrawIndexedIndexValue)
-            return Error{"the mesh (" + std::to_string(tet_count) + " tets, " + std::to_string(ctx.vertex_count) +
-                         " vertices) needs " + std::to_string(ids) + " vertex ids in the indexed fan draw, more than the " +
-                         std::to_string(dev.limits().maxDrawIndexedIndexValue) + " '" + dev.info().name +
-                         "' allows; use render.draw = \"pull\""};
-    }
+    if (ctx.indexed() && ids > dev.limits().maxDrawIndexedIndexValue)
+        return Error{sizes + "needs " + std::to_string(ids) + " vertex ids in the " + draw_path_name(ctx.draw) +
+                     " fan draw, more than the " + std::to_string(dev.limits().maxDrawIndexedIndexValue) + " '" +
+                     dev.info().name + "' allows; use render.draw = \"" +
+                     (ctx.draw == DrawPath::Silhouette ? "indexed\" or \"pull\"" : "pull\"")};
     return success();
 }
 
@@ -230,6 +233,9 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     PTVK_TRY(st.classify_ms, m.queries->elapsed_ms(0, 1));
 
     // ---- the sort (a submission of its own on the device, or the CPU).
+    // A frame that fails here leaves no list behind whose buffers the sort
+    // may have replaced (the raster baseline redraws the last list).
+    m.last_list = {};
     PTVK_TRY(m.last_list, m.sort->run(m.ctx, *m.classify, classified, st, f));
     m.inputs->write_frame(f);
     const std::uint32_t variant = m.fans->frame_variant(cam, st.per_class[5], *m.inputs);

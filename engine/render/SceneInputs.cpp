@@ -203,11 +203,15 @@ Result<void> SceneInputs::upload_tets(const PassContext& ctx, vk::DescriptorSet*
     for (std::size_t i = 0; i < tets.size(); ++i) tets[i] = device_tets_[partition.order[i]];
     // The previous frame may still read the old buffer (the explorer's TF edits).
     if (tets_.handle()) ctx.dev().wait_idle();
-    tet_view_.reset();  // the old buffer's view goes first
     const std::size_t records = std::max<std::size_t>(tets.size(), 1);  // a texel view holds one at least
     if (tets.empty()) tets.push_back({0, 0, 0, 0});                       // never classified: count 0
-    PTVK_TRY(tets_, vk::upload_buffer(ctx.dev(), *ctx.pool, tets.data(), records * sizeof(Tet), kMeshRecords, "mesh"));
-    PTVK_TRY(tet_view_, vk::create_texel_view(ctx.dev(), tets_, VK_FORMAT_R32G32B32A32_UINT, records, "the mesh's tets"));
+    PTVK_TRY(vk::Buffer buffer,
+             vk::upload_buffer(ctx.dev(), *ctx.pool, tets.data(), records * sizeof(Tet), kMeshRecords, "mesh"));
+    PTVK_TRY(vk::BufferView view,
+             vk::create_texel_view(ctx.dev(), buffer, VK_FORMAT_R32G32B32A32_UINT, records, "the mesh's tets"));
+    // Only now, both made: the old view goes before its buffer.
+    tet_view_ = std::move(view);
+    tets_ = std::move(buffer);
     tets.resize(device_tets_.size());
     if (set) set->write_texel_buffer(sh::BIND_TETS, tet_view_);
     // The indexed draw's CPU half reads these in place: same size, same storage.

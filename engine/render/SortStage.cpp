@@ -59,9 +59,12 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
     if (s->indexed_) {
         PTVK_TRY(s->case_words_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                     vk::MemoryUse::Readback, "sort"));
-        const std::uint32_t per_tet = s->silhouette_ ? kSilhouetteIndicesPerTet : kFanIndicesPerTet;
-        PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(n) * per_tet * 4,
-                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::MemoryUse::Upload, "draw"));
+        // The silhouette's with room for 1/64 of the tets as sliver fans
+        // (W1 has 0.06%); reserve_indices grows it past that.
+        const std::uint64_t indices = s->silhouette_ ? silhouette_index_capacity(n, n / 64)
+                                                     : std::uint64_t(n) * kFanIndicesPerTet;
+        PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(indices) * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                                      vk::MemoryUse::Upload, "draw"));
         s->case_host_.resize(n);
     } else {
         PTVK_TRY(s->order_, vk::Buffer::create(dev, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,

@@ -84,7 +84,8 @@ enum class FramebufferFormat { Rgba32f, Rgba16f };
 // How the fan draw gets its vertices (engine/render/PtRenderer.hpp):
 // "silhouette", the default, draws an index stream the CPU writes after the
 // sort over vertices the classification precomputes, with only each tet's
-// projected outline (1 or 2 triangles instead of 1 to 4), its fragments
+// projected outline (1 or 2 triangles instead of 1 to 4; a tet with a
+// piece thinner than the rasteriser's snap, its fan), its fragments
 // finding their piece of the fan themselves
 // (shaders/fan_silhouette_vertex.glsl; about 121 device B/tet); "indexed"
 // draws the paper's fan triangles the same way (about 145); "pull"

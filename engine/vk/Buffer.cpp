@@ -95,7 +95,7 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
     return *this;
 }
 
-Result<BufferView> create_texel_view(Device& device, VkBuffer buffer, VkFormat format, VkDeviceSize count,
+Result<BufferView> create_texel_view(Device& device, const Buffer& buffer, VkFormat format, VkDeviceSize count,
                                      const std::string& what) {
     VkFormatProperties fp{};
     vkGetPhysicalDeviceFormatProperties(device.physical(), format, &fp);
@@ -107,8 +107,11 @@ Result<BufferView> create_texel_view(Device& device, VkBuffer buffer, VkFormat f
     if (count > most)
         return Error{what + ": " + std::to_string(count) + " records, more than the " + std::to_string(most) +
                      " texels '" + device.info().name + "' holds in one texel buffer (maxTexelBufferElements)"};
+    if (count == 0 || count * 16 > buffer.size())
+        return Error{what + ": a texel view of " + std::to_string(count) + " 16-byte texels over a " +
+                     std::to_string(buffer.size()) + "-byte buffer"};
     VkBufferViewCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    ci.buffer = buffer;
+    ci.buffer = buffer.handle();
     ci.format = format;
     ci.offset = 0;
     ci.range = count * 16;

@@ -5,12 +5,20 @@
 
 namespace ptvk::test {
 
+// A view of the whole buffer is made (and the validation layer, on in
+// every test, finds nothing wrong with it); one past its end, or of no
+// texels, is refused before Vulkan sees it.
 TEST_F(VkTest, TexelViewCoversTheRecordsAskedFor) {
     auto buf = vk::Buffer::create(*device, 64, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::Upload, "test");
     ASSERT_TRUE(buf.ok()) << buf.error().message;
     auto view = vk::create_texel_view(*device, *buf, VK_FORMAT_R32G32B32A32_UINT, 4, "the test's records");
     ASSERT_TRUE(view.ok()) << view.error().message;
     EXPECT_TRUE(bool(*view));
+    for (VkDeviceSize bad : {VkDeviceSize(0), VkDeviceSize(5)}) {
+        auto refused = vk::create_texel_view(*device, *buf, VK_FORMAT_R32G32B32A32_UINT, bad, "the test's records");
+        ASSERT_FALSE(refused.ok()) << bad << " texels of a 64-byte buffer";
+        EXPECT_NE(refused.error().message.find("the test's records"), std::string::npos) << refused.error().message;
+    }
 }
 
 // A mesh with more records than one texel buffer holds gets an error that

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace ptvk {
@@ -99,7 +100,8 @@ TEST(FanIndexStream, SliverFansGetTheirFanTrianglesInTheSilhouetteDraw) {
         P + 8, 31, 33, P + 9, 33, 30};
     EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
     EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
-    EXPECT_EQ(silhouette_vertex_ids(V, T), std::uint64_t(P + 4 * T)) << "every piece id is below the id count";
+    EXPECT_LT(*std::max_element(want.begin(), want.end()), silhouette_vertex_ids(V, T))
+        << "every id is below the draw's id count (the capture buffer and the device limit use it)";
     // The fan draw ignores the bit.
     std::vector<std::uint32_t> fan(c.order.size() * kFanIndicesPerTet);
     const FiveClasses plain;

@@ -144,8 +144,9 @@ TetMesh sliver_pairs() {
 // snap as its fan triangles (PT_SLIVER_FAN), so the rasteriser covers its
 // pieces as it covers the neighbour's outline, as in the fan draw. Choosing
 // the piece on float positions instead (the outline for every tet) put
-// pixels in slivers whose neighbour the snapped outline left out: 0.03 to
-// 0.21 off the indexed fans' image at a few pixels of this mesh.
+// pixels in slivers whose neighbour the snapped outline left out: 0.018 off
+// the indexed fans' image at a pixel of this mesh (0.03 to 0.21 on meshes
+// of other seeds).
 TEST_F(VkTest, SilhouetteDrawsSliverFansAsTheFans) {
     const TetMesh mesh = sliver_pairs();
     Scene s = basic_scene(128, 128, Colouring::Average);
@@ -221,10 +222,12 @@ TEST_F(VkTest, EachFanDrawCreatesOnlyItsOwnResources) {
         EXPECT_TRUE(has(names, "index_stream") && has(names, "thick") && has(names, "case_words"));
         EXPECT_FALSE(has(names, "order") || has(names, "draw_command"));
     }
-    // 6 indices a tet at most instead of 12, 4 bytes each (allocations
-    // round up to their alignment).
+    // 6 indices a tet at most instead of 12, 4 bytes each, with room for
+    // 1/64 of the tets as sliver fans (allocations round up to their
+    // alignment).
     const double saved = double(bytes[1]) - double(bytes[0]);
-    const double want = 4.0 * (kFanIndicesPerTet - kSilhouetteIndicesPerTet) * double(mesh.tet_count());
+    const auto n = static_cast<std::uint32_t>(mesh.tet_count());
+    const double want = 4.0 * (double(kFanIndicesPerTet) * n - double(silhouette_index_capacity(n, n / 64)));
     EXPECT_NEAR(saved, want, 0.02 * want);
     s.render.draw = DrawPath::Pull;
     auto pull = PtRenderer::create(*device, mesh, s);
