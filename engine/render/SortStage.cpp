@@ -203,9 +203,9 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     return list;
 }
 
-// The silhouette draw's index stream holds kSilhouetteIndicesPerTet per
-// tet, and grows when a frame's sliver fans (which write their full fan)
-// need more; the last frame's draw is done (submit_and_wait).
+// The silhouette draw's index stream (made with room for 1/64 of the tets
+// as sliver fans) grows when a frame's sliver fans, which write their full
+// fan, need more; the last frame's draw is done (submit_and_wait).
 Result<void> SortStage::reserve_indices(const PassContext& ctx, std::uint64_t indices) {
     if (indices * 4 <= index_stream_.size()) return success();
     const std::uint64_t most = std::uint64_t(ctx.tet_count) * kFanIndicesPerTet;
