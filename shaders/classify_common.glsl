@@ -50,6 +50,9 @@ layout(constant_id = 2) const bool SUBGROUP_COUNTS = false;
 // texel of tau = 0: else no tet is left out, and the test below is compiled out
 // (ClassifyPass's variants; llvmpipe would run its two lookups per lane).
 layout(constant_id = 3) const bool TF_CULL = true;
+// Whether the draw reads PT_SLIVER_FAN (the silhouette draw; the indexed
+// draw's fans need no test: ClassifyPass).
+layout(constant_id = 4) const bool SLIVER_FANS = true;
 
 void count_class(uint slot) {
     if (SUBGROUP_COUNTS) {
@@ -282,7 +285,7 @@ void main() {
             const float r = thick_clip.w * inv_wb;
             const float sf = first_is_front ? s0 : s1, sb = first_is_front ? s1 : s0;
             thick_ray = vec4(sf, sb * r, abs(dz) * inv_wb, r);
-            sliver = sliver_fan(cls, thick_clip.xy / thick_clip.w, pa, pb, pc, pd);
+            sliver = SLIVER_FANS && sliver_fan(cls, thick_clip.xy / thick_clip.w, pa, pb, pc, pd);
 #endif
         }
     }

@@ -106,10 +106,13 @@ Result<void> ClassifyPass::prepare(const PassContext& ctx, bool tf_cull) {
     const bool subgroup_counts =
         (di.subgroup_stages & VK_SHADER_STAGE_FRAGMENT_BIT) && (di.subgroup_ops & VK_SUBGROUP_FEATURE_BALLOT_BIT);
     // Constants: 0 the zero tolerance, 1 the stress-suite mutant bits, 2
-    // per-subgroup counting, 3 the transparency test.
+    // per-subgroup counting, 3 the transparency test, 4 the sliver-fan test
+    // (only the silhouette draw reads it).
     const std::uint32_t mutant_bits =
         (ctx.mutant.zero_tolerance_s2 ? 1u : 0u) | (ctx.mutant.thickness_from_positions ? 2u : 0u);
-    d.fragment_spec.values = {tol_bits, mutant_bits, subgroup_counts ? 1u : 0u, tf_cull ? 1u : 0u};
+    const bool sliver_fans = ctx.draw == DrawPath::Silhouette;
+    d.fragment_spec.values = {tol_bits, mutant_bits, subgroup_counts ? 1u : 0u, tf_cull ? 1u : 0u,
+                              sliver_fans ? 1u : 0u};
     d.color_formats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT};
     if (indexed_)
         d.color_formats.insert(d.color_formats.end(),
