@@ -81,7 +81,9 @@ set(PTVK_SHADER_SOURCES
     shaders/baseline.vert
     shaders/classify.frag
     shaders/classify.vert
+    shaders/classify_case.frag
     shaders/classify_thick.frag
+    shaders/draw_records.frag
     shaders/fan.vert
     shaders/fan_average.frag
     shaders/fan_average_context.frag
@@ -124,7 +126,9 @@ set(PTVK_GPU_SOURCES
     engine/metrics/ImageMetrics.cpp
     engine/render/ClassifyPass.cpp
     engine/render/ColorTarget.cpp
+    engine/render/DrawRecordPass.cpp
     engine/render/FanPass.cpp
+    engine/render/GridDraw.cpp
     engine/render/GpuRadixSorter.cpp
     engine/render/HalfFloatDrift.cpp
     engine/render/OpaquePass.cpp

@@ -3,11 +3,13 @@
 // projects the four vertices, takes the four cross-product sign tests,
 // looks up the case in the 81-entry table, and writes the thick-vertex
 // parameters, the thickness and the sort key. Included by classify.frag
-// (PT_WRITE_THICK 0) and classify_thick.frag (1, which also writes the
-// indexed fan draw's thick vertex and case word).
+// (PT_WRITE_THICK 0), classify_thick.frag (1, which also writes the
+// indexed fan draw's thick vertex and case word) and classify_case.frag
+// (2, the silhouette draw's: the case word and the sliver-fan test).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #include "pt_common.glsl"
+#include "thick_vertex.glsl"
 
 layout(std140, set = 0, binding = BIND_CASES) uniform Cases { uvec4 case_words[21]; };
 // The outputs are colour attachments, one texel per tet (the paper's two
@@ -17,12 +19,16 @@ layout(location = 0) out vec4 out_geom;  // PT_GEOM record (ptvk_shared.h)
 layout(location = 1) out float out_key;  // PT_KEY: sort key, NaN = left out
 layout(std430, set = 0, binding = BIND_COUNTERS) buffer Counters { uint class_counts[PT_COUNTER_SLOTS]; };
 layout(std430, set = 0, binding = BIND_TF_OPAQUE) readonly buffer TfOpaque { uint tf_opaque_prefix[]; };
-#if PT_WRITE_THICK
+#if PT_WRITE_THICK == 1
 // The indexed fan draw reads each tet's thick vertex and the CPU its case
 // word (ptvk_shared.h, BIND_THICK).
 layout(location = 2) out vec4 out_thick_clip;
 layout(location = 3) out vec4 out_thick_ray;
 layout(location = 4) out uint out_case;
+#elif PT_WRITE_THICK == 2
+// The silhouette draw: the case word alone (its record gather makes the
+// thick vertex, draw_records.frag).
+layout(location = 2) out uint out_case;
 #endif
 
 // Zero-test tolerance: a cross product is "0" when
@@ -151,10 +157,10 @@ void main() {
     vec4 geom = vec4(0.0);
     float key = uintBitsToFloat(0x7fc00000u);  // NaN: never sorted, never drawn
     uint slot;                                 // counter slot: class, 0, 5 or PT_COUNTER_TRANSPARENT
-#if PT_WRITE_THICK
+#if PT_WRITE_THICK == 1
     vec4 thick_clip = vec4(0.0), thick_ray = vec4(0.0);
-    bool sliver = false;
 #endif
+    bool sliver = false;
     vec4 clip[4];
     vec2 p[4];
     bool behind = false;
@@ -252,48 +258,35 @@ void main() {
             }
             const vec2 wcd = vec2((1.0 - v) * iw.z, v * iw.w);
             const float tcd = wcd.y / (wcd.x + wcd.y);
-            // The thick segment's two ends as weights on (A, B, C, D):
-            //   class 1: D to (la, lb, lc, 0); class 2: (1 - tab, tab, 0, 0)
-            //   to (0, 0, 1 - tcd, tcd); class 3: D to (1 - tab, tab, 0, 0);
-            //   class 4: A to B.
-            const vec4 w_ab = vec4(wabc.x, wabc.y, 0.0, 0.0);
-            const vec4 w0 = c2 ? w_ab : (c1 || c3 ? vec4(0.0, 0.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 0.0));
-            const vec4 w1 = c1 ? vec4(wabc, 0.0)
-                          : c2 ? vec4(0.0, 0.0, 1.0 - tcd, tcd)
-                          : c3 ? w_ab : vec4(0.0, 1.0, 0.0, 0.0);
+            vec4 w0, w1;
+            thick_weights(cls, wabc, tcd, w0, w1);
             const vec2 params = c1 ? wabc.xy : c2 ? vec2(wabc.y, tcd) : c3 ? vec2(wabc.y, 0.0) : vec2(0.0);
-            // X0, and dX = X1 - X0 from vertex differences,
-            // sum (w1_k - w0_k) (V_k - D) (the weight differences sum to 0),
-            // so that it carries eps * (tet size) rather than eps * (distance
-            // from the origin); the scalars at both ends.
-            const vec3 X0 = w0.x * A + w0.y * B + w0.z * C + w0.w * D;
-            const vec4 dw = w1 - w0;
-            const vec3 dX = (MUTANT & 2u) != 0u ? (w1.x * A + w1.y * B + w1.z * C + w1.w * D) - X0
-                                                : dw.x * (A - D) + dw.y * (B - D) + dw.z * (C - D);
-            const float s0 = dot(w0, Sp), s1 = dot(w1, Sp);
+            vec3 X0, dX;
+            float s0, s1;
+            thick_segment(w0, w1, A, B, C, D, Sp, (MUTANT & 2u) != 0u, X0, dX, s0, s1);
             geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
             key = depth;
             slot = cls;
-#if PT_WRITE_THICK
-            // The thick vertex exactly as fan_vertex.glsl makes it for slot
-            // 0: the front end's clip position and (sf, sb * r, A, r).
-            const float dz = -(frame.view[0][2] * dX.x + frame.view[1][2] * dX.y + frame.view[2][2] * dX.z);
-            const bool first_is_front = dz >= 0.0;
-            const vec3 front = first_is_front ? X0 : X0 + dX, back = first_is_front ? X0 + dX : X0;
-            thick_clip = frame.view_proj * vec4(front, 1.0);
-            const float inv_wb = 1.0 / clip_w(back);
-            const float r = thick_clip.w * inv_wb;
-            const float sf = first_is_front ? s0 : s1, sb = first_is_front ? s1 : s0;
-            thick_ray = vec4(sf, sb * r, abs(dz) * inv_wb, r);
-            sliver = SLIVER_FANS && sliver_fan(cls, thick_clip.xy / thick_clip.w, pa, pb, pc, pd);
+#if PT_WRITE_THICK == 1
+            thick_vertex(X0, dX, s0, s1, thick_clip, thick_ray);
+#elif PT_WRITE_THICK == 2
+            // The thick vertex's screen position, where the thick segment
+            // projects to a point: d (classes 1 and 3), or where ab and cd
+            // cross (class 2, at ab's screen parameter u). Within rounding
+            // of the projection of its front end that the record gather
+            // computes (draw_records.frag), and a sliver's test is a
+            // threshold of two sub-pixel steps.
+            sliver = SLIVER_FANS && sliver_fan(cls, c2 ? pa + u * ab : pd, pa, pb, pc, pd);
 #endif
         }
     }
     out_geom = geom;
     out_key = key;
 #if PT_WRITE_THICK
+#if PT_WRITE_THICK == 1
     out_thick_clip = thick_clip;
     out_thick_ray = thick_ray;
+#endif
     // The CPU counts the classes from these (the indexed draw reads them
     // back anyway): the case word with PT_SLIVER_FAN, or the counter slot
     // of a tet not drawn.

@@ -15,14 +15,16 @@
 // fan's to float rounding. It needs the fan in screen space, which one
 // vertex per tet carries as flat outputs (fan_silhouette_interface.glsl):
 //   id < V                  mesh vertex id (an outline corner; no flats)
-//   V <= id < V + T         tet id - V: placed at its corner a (class 4:
-//                           at T, as the fan's one triangle T c d), the
-//                           first vertex of each of its triangles (the
-//                           provoking vertex), with the tet's fan as flats
+//   V <= id < V + T         the tet at draw position id - V: placed at its
+//                           corner a (class 4: at T, as the fan's one
+//                           triangle T c d), the first vertex of each of
+//                           its triangles (the provoking vertex), with the
+//                           tet's fan as flats
 //   V + T <= id < V + 5T    corner (id - V - T) % 4 of near-plane tet
 //                           (id - V - T) / 4 (near_plane_corner.glsl)
-//   V + 5T <= id            piece (id - V - 5T) % 4 of sliver-fan tet
-//                           (id - V - 5T) / 4 (PT_SLIVER_FAN): placed at T,
+//   V + 5T <= id            piece (id - V - 5T) % 4 of the sliver-fan tet
+//                           at draw position (id - V - 5T) / 4
+//                           (PT_SLIVER_FAN): placed at T,
 //                           the first vertex of that fan triangle, with
 //                           only that piece as flats, so the rasteriser
 //                           covers the piece and the fragment stage, finding
@@ -30,12 +32,18 @@
 // The outline corners, per class ((a, b, c, d) the case's permutation):
 // class 1 a b c a (3 pieces), class 2 a c b d (4), class 3 a c b (2, T on
 // ab), class 4 c d (1) - fan_vertex.glsl's slots 1 to 4.
+// A drawn tet's outline corner ids and thick vertex are read from its draw
+// record (draw_records.frag), by draw position: in draw order the records
+// lie one after the other, where the tets' own records, read by tet id in
+// the sort's order, would cost a cache miss each in this stage, which runs
+// on the submitting thread alone on llvmpipe.
 #extension GL_GOOGLE_include_directive : require
 #include "pt_common.glsl"
 
-layout(set = 0, binding = BIND_GEOM, rgba32f) readonly uniform image2D geom_image;
-layout(set = 0, binding = BIND_THICK, rgba32f) readonly uniform image2D thick_clip;
-layout(set = 0, binding = BIND_THICK_RAY, rgba32f) readonly uniform image2D thick_ray;
+// The drawn tets' records in draw order (draw_records.frag).
+layout(set = 0, binding = BIND_RECORD_IDS, rgba32ui) readonly uniform uimage2D record_ids;
+layout(set = 0, binding = BIND_RECORD_CLIP, rgba32f) readonly uniform image2D record_clip;
+layout(set = 0, binding = BIND_RECORD_RAY, rgba32f) readonly uniform image2D record_ray;
 
 #define PT_SILHOUETTE_IO flat out
 #include "fan_silhouette_interface.glsl"
@@ -46,6 +54,10 @@ layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 
 #endif
 
 #include "near_plane_corner.glsl"
+
+// Element k of v by selects (a vector indexed per lane is a gather lane by
+// lane on llvmpipe).
+uint pick(uvec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? v.z : v.w); }
 
 // h of a clip position (fan_silhouette_interface.glsl).
 float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1.0 / clip.w; }
@@ -65,34 +77,35 @@ void main() {
         // down to its piece (llvmpipe runs every branch under a mask, so a
         // branch of its own would cost every vertex batch its loads).
         const bool per_tet = id >= thin, piece = id >= piece_first;
-        const uint t = piece ? (id - piece_first) >> 2u : per_tet ? id - thin : 0u;
-        const uint word = floatBitsToUint(imageLoad(geom_image, tet_texel(t)).w);
-        const uvec4 ids = mesh_tet(t);
-        // One statement places a mesh vertex and a tet's corner a, so the
-        // two clip positions are the same bits and neighbouring outlines
-        // meet without cracks.
-        gl_Position = frame.view_proj * vec4(vertex_position(per_tet ? ids[case_vertex(word, 0u)] : id), 1.0);
+        const uint p = piece ? (id - piece_first) >> 2u : per_tet ? id - thin : 0u;  // draw position
+        const ivec2 texel = tet_texel(p);
+        uvec4 corners = imageLoad(record_ids, texel);
+        const uint cls = (corners.x >> PT_RECORD_CLASS_SHIFT) + 1u;
+        corners.x &= (1u << PT_RECORD_CLASS_SHIFT) - 1u;
+        // One statement places a mesh vertex and a tet's corner a (outline
+        // corner 0), so the two clip positions are the same bits and
+        // neighbouring outlines meet without cracks.
+        gl_Position = frame.view_proj * vec4(vertex_position(per_tet ? corners.x : id), 1.0);
         if (per_tet) {
-            const ivec2 texel = tet_texel(t);
-            const vec4 tc = imageLoad(thick_clip, texel), tr = imageLoad(thick_ray, texel);
+            const vec4 tc = imageLoad(record_clip, texel), tr = imageLoad(record_ray, texel);
             const vec2 T = tc.xy / tc.w;
-            const uint cls = clamp(case_class(word), 1u, 4u);
             // Class 4 (a and b on one pixel point, within the zero test):
             // the fan's one triangle T c d, T at the front of the two; a
             // sliver fan's piece: its fan triangle, at T too.
             if (cls == 4u || piece) gl_Position = tc;
-            // Outline corner k is case vertex (packed >> 2k) & 3: a b c a,
-            // a c b d, a c b b, c d d d; piece k: corners k and k + 1.
-            const uint outline = uvec4(0x24u, 0xD8u, 0x58u, 0xFEu)[cls - 1u];
+            // The record's corners are the outline's (a b c a, a c b d,
+            // a c b b, c d d d); piece k: corners k and k + 1.
             const uint k = (id - piece_first) & 3u;
-            const uint packed = piece ? ((outline >> (2u * k)) & 3u) | (((outline >> (2u * ((k + 1u) & 3u))) & 3u) << 2u)
-                                      : outline;
+            if (piece) {
+                const uint u = pick(corners, k), v = pick(corners, (k + 1u) & 3u);
+                corners.xy = uvec2(u, v);
+            }
             const uint pieces = piece ? 1u : uvec4(3u, 4u, 2u, 1u)[cls - 1u];
             v_thick = vec4(T, corner_h(tc), tr.x);
             v_thick_ray = vec4(tr.yzw, 0.0);
             vec2 d[4];
             for (int k = 0; k < 4; ++k) {
-                const vec4 V = mesh_vertex(ids[case_vertex(word, (packed >> (2u * uint(k))) & 3u)]);
+                const vec4 V = mesh_vertex(corners[k]);
                 const vec4 c = frame.view_proj * vec4(V.xyz, 1.0);
                 d[k] = c.xy / c.w - T;
                 v_corner[k] = vec4(d[k], corner_h(c), V.w);

@@ -119,6 +119,18 @@ PTVK_CONST uint BIND_TF_OPAQUE = 15u;
 // frame's index stream. The draw reads the thick vertex as storage images.
 PTVK_CONST uint BIND_THICK = 16u;      // storage image RGBA32F: thick vertex clip position
 PTVK_CONST uint BIND_THICK_RAY = 17u;  // storage image RGBA32F: thick vertex interpolants
+// The silhouette draw (render.draw = "silhouette") reads each drawn tet's
+// vertex inputs in draw order, where its vertex stage walks them one after
+// the other (engine/render/DrawRecordPass.hpp): the CPU sort's order as a
+// uniform texel buffer (R32UI, draw position -> tet), and per draw
+// position, over the classification grid, the outline's vertex ids
+// (RGBA32UI, the class minus 1 in x from bit PT_RECORD_CLASS_SHIFT) and
+// the thick vertex's clip position and interpolants (RGBA32F each).
+PTVK_CONST uint BIND_DRAW_ORDER = 18u;
+PTVK_CONST uint BIND_RECORD_IDS = 19u;
+PTVK_CONST uint BIND_RECORD_CLIP = 20u;
+PTVK_CONST uint BIND_RECORD_RAY = 21u;
+PTVK_CONST uint PT_RECORD_CLASS_SHIFT = 30u;  // vertex ids below 2^30 (PtRenderer::check_limits)
 PTVK_CONST uint PT_COUNTER_SLOTS = 8u;
 PTVK_CONST uint PT_COUNTER_TRANSPARENT = 6u;  // tets left out: scalar interval inside a zero-opacity run
 

@@ -8,29 +8,33 @@ namespace {
 
 // Visits `order`: a near-plane tet writes its two corner triangles, a tet
 // of class 1 to 4 what `per_class(word, a, b, c, d, tri)` writes with
-// tri(u, v) = the triangle (T, u, v), T = V + t (the thick or provoking
-// vertex), or tri(u, v, k) = (V + 5T + 4t + k, u, v) (a sliver fan's piece
-// k); (a, b, c, d) are the case's permutation of its vertices.
+// tri(u, v) = the triangle (T, u, v), T = V + j (the thick or provoking
+// vertex), or tri(u, v, k) = (V + 5T + 4j + k, u, v) (a sliver fan's piece
+// k); (a, b, c, d) are the case's permutation of its vertices. j is the
+// tet's id t, or with `by_position` its draw position (its index in
+// `order`: the silhouette draw reads its records in draw order).
 template <class PerClass>
 std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                             std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out,
-                            PerClass per_class) {
+                            bool by_position, PerClass per_class) {
     namespace sh = shared;
     const auto tet_count = static_cast<std::uint32_t>(tets.size());
     std::uint32_t* const begin = out;
-    for (const std::uint32_t t : order) {
+    for (std::uint32_t i = 0; i < order.size(); ++i) {
+        const std::uint32_t t = order[i];
         const std::uint32_t word = case_words[t];
         const std::uint32_t cls = word & sh::PT_CLASS_MASK;
         if (cls == 5) {
             const std::uint32_t q = vertex_count + tet_count + 4 * t;
             const std::uint32_t tri[6] = {q, q + 1, q + 2, q, q + 2, q + 3};
-            for (std::uint32_t i : tri) *out++ = i;
+            for (std::uint32_t v : tri) *out++ = v;
             continue;
         }
         if (cls < 1 || cls > 4) continue;
         const Tet& ids = tets[t];
         auto vertex = [&](std::uint32_t k) { return ids[(word >> (sh::PT_ORDER_SHIFT + 2 * k)) & 3u]; };
-        const std::uint32_t T = vertex_count + t, pieces = vertex_count + 5 * tet_count + 4 * t;
+        const std::uint32_t j = by_position ? i : t;
+        const std::uint32_t T = vertex_count + j, pieces = vertex_count + 5 * tet_count + 4 * j;
         auto tri = [&](std::uint32_t u, std::uint32_t v, int piece = -1) {
             out[0] = piece < 0 ? T : pieces + std::uint32_t(piece);
             out[1] = u;
@@ -46,7 +50,7 @@ std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uin
 
 std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                 std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    return write_indices(order, case_words, tets, vertex_count, out,
+    return write_indices(order, case_words, tets, vertex_count, out, false,
                          [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                             auto& tri) {
                              switch (word & shared::PT_CLASS_MASK) {
@@ -60,9 +64,9 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
 
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    // The first vertex V + t is the provoking vertex at corner a (class 4:
-    // T); a sliver fan's pieces have their own, at T.
-    return write_indices(order, case_words, tets, vertex_count, out,
+    // The first vertex V + i (i the draw position) is the provoking vertex
+    // at corner a (class 4: T); a sliver fan's pieces have their own, at T.
+    return write_indices(order, case_words, tets, vertex_count, out, true,
                          [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                             auto& tri) {
                              const std::uint32_t cls = word & shared::PT_CLASS_MASK;

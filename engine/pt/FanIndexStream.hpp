@@ -15,8 +15,10 @@
 //
 // The silhouette draw (render.draw = "silhouette",
 // shaders/fan_silhouette_vertex.glsl) writes only each tet's projected
-// outline, whose first vertex P = V + t is the tet's provoking vertex,
-// placed at its corner a and carrying its fan in screen space:
+// outline, whose first vertex P = V + i is the tet's provoking vertex (i
+// its draw position, the index of t in the order: the vertex stage reads
+// the tet's record i of render/DrawRecordPass), placed at its corner a and
+// carrying its fan in screen space:
 //   class 1 (outline abc):        P b c                        1 triangle
 //   class 2 (outline acbd):       P c b, P b d                 2
 //   class 3 (outline acb):        P c b                        1
@@ -24,7 +26,7 @@
 //   class 5:                      as above                     2
 // except a tet whose case word has PT_SLIVER_FAN (a piece thinner than the
 // rasteriser's snap, classify_common.glsl): it writes its fan triangles,
-// each with a provoking vertex of its own, piece k's P_k = V + 5T + 4t + k,
+// each with a provoking vertex of its own, piece k's P_k = V + 5T + 4i + k,
 // placed at T and carrying only that piece:
 //   class 1: P0 a b, P1 b c, P2 c a;  class 2: P0 a c, P1 c b, P2 b d,
 //   P3 d a;  class 3: P0 a c, P1 c b.

@@ -1,6 +1,7 @@
 #include "render/ClassifyPass.hpp"
 
 #include "pt/SharedLayout.hpp"
+#include "render/GridDraw.hpp"
 #include "vk/Sync.hpp"
 
 #include <algorithm>
@@ -12,12 +13,12 @@ namespace ptvk {
 namespace sh = shared;
 using R = RenderResource;
 
-PassDecl ClassifyPass::declare(bool indexed) {
+PassDecl ClassifyPass::declare(DrawPath draw) {
+    // The indexed draw reads the thick vertex; the silhouette's record
+    // gather makes it from geom (DrawRecordPass). Both read the case words.
     std::vector<R> writes{R::Geom, R::Key, R::Counters};
-    if (indexed) {
-        writes.push_back(R::Thick);
-        writes.push_back(R::CaseWords);
-    }
+    if (draw == DrawPath::Indexed) writes.push_back(R::Thick);
+    if (draw != DrawPath::Pull) writes.push_back(R::CaseWords);
     return {"classify", {R::Mesh, R::Cases, R::Frame, R::TfOpaque}, std::move(writes)};
 }
 
@@ -25,7 +26,8 @@ Result<ClassifyPass> ClassifyPass::create(const PassContext& ctx) {
     ClassifyPass c;
     c.grid_w_ = ctx.grid_w;
     c.grid_h_ = ctx.grid_h;
-    c.indexed_ = ctx.uses(R::Thick);
+    c.thick_ = ctx.uses(R::Thick);
+    c.case_words_ = ctx.uses(R::CaseWords);
     vk::Device& dev = ctx.dev();
     PTVK_TRY(c.counters_, vk::Buffer::create(dev, sh::PT_COUNTER_SLOTS * 4,
                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -39,12 +41,12 @@ Result<ClassifyPass> ClassifyPass::create(const PassContext& ctx) {
     };
     PTVK_CHECK_OK(image(c.geom_, VK_FORMAT_R32G32B32A32_SFLOAT, attachment | VK_IMAGE_USAGE_STORAGE_BIT));
     PTVK_CHECK_OK(image(c.key_, VK_FORMAT_R32_SFLOAT, attachment));
-    if (c.indexed_) {
+    if (c.thick_) {
         const VkImageUsageFlags thick = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
         PTVK_CHECK_OK(image(c.thick_clip_, VK_FORMAT_R32G32B32A32_SFLOAT, thick));
         PTVK_CHECK_OK(image(c.thick_ray_, VK_FORMAT_R32G32B32A32_SFLOAT, thick));
-        PTVK_CHECK_OK(image(c.case_image_, VK_FORMAT_R32_UINT, attachment));
     }
+    if (c.case_words_) PTVK_CHECK_OK(image(c.case_image_, VK_FORMAT_R32_UINT, attachment));
     // The images live in GENERAL: written as colour attachments, read as
     // storage images and by copies.
     PTVK_TRY(double ms, ctx.pool->run_once([&](VkCommandBuffer cmd) {
@@ -56,22 +58,25 @@ Result<ClassifyPass> ClassifyPass::create(const PassContext& ctx) {
     return c;
 }
 
+// In attachment order (classify_common.glsl's outputs).
 std::vector<VkImage> ClassifyPass::images() const {
     std::vector<VkImage> v{geom_.handle(), key_.handle()};
-    if (indexed_) v.insert(v.end(), {thick_clip_.handle(), thick_ray_.handle(), case_image_.handle()});
+    if (thick_) v.insert(v.end(), {thick_clip_.handle(), thick_ray_.handle()});
+    if (case_words_) v.push_back(case_image_.handle());
     return v;
 }
 
 std::vector<VkImageView> ClassifyPass::views() const {
     std::vector<VkImageView> v{geom_.view(), key_.view()};
-    if (indexed_) v.insert(v.end(), {thick_clip_.view(), thick_ray_.view(), case_image_.view()});
+    if (thick_) v.insert(v.end(), {thick_clip_.view(), thick_ray_.view()});
+    if (case_words_) v.push_back(case_image_.view());
     return v;
 }
 
 void ClassifyPass::add_bindings(std::vector<vk::Binding>& out) const {
     out.push_back({sh::BIND_GEOM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kAllStages});
     out.push_back({sh::BIND_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
-    if (indexed_) {
+    if (thick_) {
         out.push_back({sh::BIND_THICK, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kAllStages});
         out.push_back({sh::BIND_THICK_RAY, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kAllStages});
     }
@@ -80,7 +85,7 @@ void ClassifyPass::add_bindings(std::vector<vk::Binding>& out) const {
 void ClassifyPass::write_descriptors(vk::DescriptorSet& set) const {
     set.write_storage_image(sh::BIND_GEOM, geom_.view());
     set.write_buffer(sh::BIND_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counters_);
-    if (indexed_) {
+    if (thick_) {
         set.write_storage_image(sh::BIND_THICK, thick_clip_.view());
         set.write_storage_image(sh::BIND_THICK_RAY, thick_ray_.view());
     }
@@ -97,7 +102,7 @@ Result<void> ClassifyPass::prepare(const PassContext& ctx, bool tf_cull) {
     d.name = tf_cull ? "classify" : "classify_opaque_tf";
     d.layout = layout_;
     d.vertex_shader = "classify.vert";
-    d.fragment_shader = indexed_ ? "classify_thick.frag" : "classify.frag";
+    d.fragment_shader = thick_ ? "classify_thick.frag" : case_words_ ? "classify_case.frag" : "classify.frag";
     const float tol = static_cast<float>(ctx.scene->render.zero_tolerance);
     std::uint32_t tol_bits;
     std::memcpy(&tol_bits, &tol, 4);
@@ -114,9 +119,8 @@ Result<void> ClassifyPass::prepare(const PassContext& ctx, bool tf_cull) {
     d.fragment_spec.values = {tol_bits, mutant_bits, subgroup_counts ? 1u : 0u, tf_cull ? 1u : 0u,
                               sliver_fans ? 1u : 0u};
     d.color_formats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT};
-    if (indexed_)
-        d.color_formats.insert(d.color_formats.end(),
-                               {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT});
+    if (thick_) d.color_formats.insert(d.color_formats.end(), {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT});
+    if (case_words_) d.color_formats.push_back(VK_FORMAT_R32_UINT);
     PTVK_TRY(pipelines_[tf_cull], vk::create_graphics_pipeline(ctx.dev(), d));
     return success();
 }
@@ -138,31 +142,8 @@ void ClassifyPass::record_setup(VkCommandBuffer cmd) const {
 void ClassifyPass::record(VkCommandBuffer cmd, const SharedSet& set, std::uint32_t count, bool tf_cull) const {
     // One fragment per tet over the rows that hold them (every texel of a
     // tet is written; the tail past the last tet is never read).
-    const std::uint32_t rows = rows_for(count);
-    if (rows == 0) return;
-    std::vector<VkRenderingAttachmentInfo> outs;
-    for (VkImageView v : views()) {
-        VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        a.imageView = v;
-        a.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
-        a.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        outs.push_back(a);
-    }
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {grid_w_, rows}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = static_cast<std::uint32_t>(outs.size());
-    ri.pColorAttachments = outs.data();
-    vkCmdBeginRendering(cmd, &ri);
-    const VkViewport vp{0, 0, float(grid_w_), float(rows), 0, 1};
-    const VkRect2D sc{{0, 0}, {grid_w_, rows}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[tf_cull]);
-    set.bind(cmd);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-    vkCmdEndRendering(cmd);
+    const std::vector<VkImageView> outs = views();
+    record_grid_draw(cmd, outs, grid_w_, rows_for(count), pipelines_[tf_cull], set);
 }
 
 void ClassifyPass::record_done(VkCommandBuffer cmd) const {

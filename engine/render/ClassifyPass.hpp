@@ -5,9 +5,9 @@
 // vertex and the centroid sort key into colour attachments, the paper's
 // render targets.
 //
-// Reads: mesh, cases, frame, tf_opaque. Writes: geom, key, counters, and for
-// the indexed draw the thick vertex (clip position, interpolants) and the
-// case word of each tet.
+// Reads: mesh, cases, frame, tf_opaque. Writes: geom, key, counters, for
+// the indexed draw the thick vertex (clip position, interpolants), and for
+// the indexed and silhouette draws the case word of each tet.
 #pragma once
 
 #include "core/Result.hpp"
@@ -23,7 +23,7 @@ namespace ptvk {
 
 class ClassifyPass {
 public:
-    static PassDecl declare(bool indexed);
+    static PassDecl declare(DrawPath draw);
     static Result<ClassifyPass> create(const PassContext& ctx);
     void add_bindings(std::vector<vk::Binding>& out) const;
     void write_descriptors(vk::DescriptorSet& set) const;
@@ -57,7 +57,7 @@ private:
     std::vector<VkImage> images() const;
     std::vector<VkImageView> views() const;
     std::uint32_t grid_w_ = 1, grid_h_ = 1;
-    bool indexed_ = false;
+    bool thick_ = false, case_words_ = false;
     vk::Image geom_, key_, thick_clip_, thick_ray_, case_image_;
     vk::Buffer counters_;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;

@@ -21,11 +21,11 @@ void FanPass::declare(PassGraph& graph, const Scene& scene, DrawPath draw_path, 
     const bool preint = scene.render.colouring == Colouring::Preintegrated;
     const bool indexed = draw_path != DrawPath::Pull, silhouette = draw_path == DrawPath::Silhouette;
     // What the vertex stage reads: the index stream over the precomputed
-    // vertices (the silhouette's also the case words, in geom), or the
-    // order, the classification and the mesh.
-    std::vector<R> inputs = indexed ? std::vector<R>{R::IndexStream, R::Thick, R::Mesh, R::Frame}
-                                    : std::vector<R>{R::DrawCommand, R::Order, R::Mesh, R::Geom, R::Frame};
-    if (silhouette) inputs.push_back(R::Geom);
+    // vertices (the silhouette's over its draw records), or the order, the
+    // classification and the mesh.
+    std::vector<R> inputs = silhouette ? std::vector<R>{R::IndexStream, R::DrawRecords, R::Mesh, R::Frame}
+                            : indexed  ? std::vector<R>{R::IndexStream, R::Thick, R::Mesh, R::Frame}
+                                       : std::vector<R>{R::DrawCommand, R::Order, R::Mesh, R::Geom, R::Frame};
     PassDecl draw{std::string(preint ? "draw_fans_preintegrated" : "draw_fans_average") +
                       (silhouette ? "_silhouette" : indexed ? "_indexed" : ""),
                   inputs,

@@ -5,6 +5,7 @@
 #include "pt/Sorter.hpp"
 #include "render/ClassifyPass.hpp"
 #include "render/ColorTarget.hpp"
+#include "render/DrawRecordPass.hpp"
 #include "render/FanPass.hpp"
 #include "render/OpaquePass.hpp"
 #include "render/PassContext.hpp"
@@ -34,7 +35,8 @@ using R = RenderResource;
 // creates each pass (which creates only the resources the graph uses),
 // gathers their bindings into the one shared descriptor set, and records a
 // frame as three submissions: classify (+ key copies), the device sort when
-// there is one, and the draw (opaque context, then the fans).
+// there is one, and the draw (the silhouette's draw records, the opaque
+// context, then the fans).
 struct PtRenderer::Impl {
     Scene scene;
     PassContext ctx;
@@ -46,6 +48,7 @@ struct PtRenderer::Impl {
     std::optional<SceneInputs> inputs;
     std::optional<ClassifyPass> classify;
     std::unique_ptr<SortStage> sort;
+    std::optional<DrawRecordPass> records;
     std::optional<OpaquePass> opaque;
     std::optional<FanPass> fans;
     std::optional<ColorTarget> target;
@@ -65,7 +68,7 @@ struct PtRenderer::Impl {
     Result<void> create_descriptors();
     Result<void> create_pipelines();
     Result<void> build(const TetMesh& mesh, const GltfScene* context);
-    void record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline);
+    void record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline, std::uint32_t visible);
 };
 
 // The classification grid, the texel-buffer and storage-buffer sizes and
@@ -92,6 +95,11 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
     if (tet_count > max_texels || mesh.vertex_count() > max_texels)
         return Error{sizes + "has more records than the " + std::to_string(max_texels) + " texels '" +
                      dev.info().name + "' holds in one texel buffer (maxTexelBufferElements)"};
+    // The silhouette's draw records keep the class in the top bits of a
+    // vertex id (draw_records.frag).
+    if (ctx.draw == DrawPath::Silhouette && mesh.vertex_count() >= (std::uint64_t(1) << sh::PT_RECORD_CLASS_SHIFT))
+        return Error{sizes + "has " + std::to_string(mesh.vertex_count()) +
+                     " vertices, more than the silhouette draw's records hold (2^30); use render.draw = \"indexed\""};
     // The per-tet storage buffers (the pulled draw's order, the device
     // sort's keys) are 4 bytes a tet; the raster baseline's capture 16 a
     // vertex id.
@@ -111,8 +119,9 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
 // The pass graph of this scene: what the passes declare is all that exists.
 void PtRenderer::Impl::declare(bool opaque_context) {
     const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
-    ctx.graph.add(ClassifyPass::declare(ctx.indexed()));
-    SortStage::declare(ctx.graph, gpu_sort, ctx.indexed());
+    ctx.graph.add(ClassifyPass::declare(ctx.draw));
+    SortStage::declare(ctx.graph, gpu_sort, ctx.draw);
+    if (ctx.draw == DrawPath::Silhouette) ctx.graph.add(DrawRecordPass::declare());
     // Opaque context geometry first: the fans blend over it and are cut by
     // its depth per fragment.
     if (opaque_context) ctx.graph.add(OpaquePass::declare());
@@ -129,6 +138,9 @@ Result<void> PtRenderer::Impl::create_passes(const TetMesh& mesh, const GltfScen
     PTVK_TRY(inputs, SceneInputs::create(ctx, mesh, ctx.indexed()));
     PTVK_TRY(classify, ClassifyPass::create(ctx));
     PTVK_TRY(sort, SortStage::create(ctx, inputs->host_tets()));
+    if (ctx.uses(R::DrawRecords)) {
+        PTVK_TRY(records, DrawRecordPass::create(ctx));
+    }
     if (ctx.uses(R::OpaqueDepth)) {
         PTVK_TRY(opaque, OpaquePass::create(ctx, *context));
     }
@@ -143,6 +155,7 @@ Result<void> PtRenderer::Impl::create_descriptors() {
     SceneInputs::add_bindings(ctx, bindings);
     classify->add_bindings(bindings);
     sort->add_bindings(ctx, bindings);
+    if (records) records->add_bindings(bindings);
     if (opaque) OpaquePass::add_bindings(bindings);
     fans->add_bindings(ctx, bindings);
     PTVK_TRY(set_layout, vk::create_set_layout(ctx.dev(), bindings));
@@ -151,6 +164,7 @@ Result<void> PtRenderer::Impl::create_descriptors() {
     PTVK_CHECK_OK(inputs->write_descriptors(ctx, *set));
     classify->write_descriptors(*set);
     sort->write_descriptors(ctx, *set);
+    if (records) records->write_descriptors(*set);
     if (opaque) opaque->write_descriptors(*set);
     fans->write_descriptors(ctx, *set);
     return success();
@@ -162,6 +176,7 @@ Result<void> PtRenderer::Impl::create_pipelines() {
     PTVK_TRY(layout, vk::create_pipeline_layout(ctx.dev(), layouts, opaque ? OpaquePass::kPushBytes : 0u));
     shared_set = {set->handle(), layout};
     PTVK_CHECK_OK(classify->create_pipeline(ctx, layout, inputs->tf_cull()));
+    if (records) PTVK_CHECK_OK(records->create_pipeline(ctx, layout));
     PTVK_CHECK_OK(fans->create_pipelines(ctx, layout, target->format(), *inputs));
     if (opaque) PTVK_CHECK_OK(opaque->create_pipeline(ctx, layout, target->format()));
     return success();
@@ -188,14 +203,19 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     if (fans->reads_psi_table(fans->tf_variant_bits(*inputs))) PTVK_CHECK_OK(inputs->need_psi_table(ctx, *set));
     PTVK_TRY(cmd_classify, pool->allocate());
     PTVK_TRY(cmd_draw, pool->allocate());
-    PTVK_TRY(auto q, vk::TimestampQueries::create(ctx.dev(), 4));
+    PTVK_TRY(auto q, vk::TimestampQueries::create(ctx.dev(), 6));
     queries = std::make_unique<vk::TimestampQueries>(std::move(q));
     return success();
 }
 
 // ------------------------------------------------------------------ frame
 
-void PtRenderer::Impl::record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline) {
+void PtRenderer::Impl::record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline, std::uint32_t visible) {
+    if (records) {
+        queries->write(cmd, 4, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+        records->record(cmd, shared_set, visible);
+        queries->write(cmd, 5, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+    }
     vk::image_barrier(cmd, target->image().handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -249,10 +269,13 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
     vk::begin_commands(cmd);
     m.queries->reset(cmd);
-    m.record_draw(cmd, fan_pipeline);
+    m.record_draw(cmd, fan_pipeline, st.visible);
     vk::end_commands(cmd);
     st.draw_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
     PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
+    if (m.records) {
+        PTVK_TRY(st.gather_ms, m.queries->elapsed_ms(4, 5));
+    }
     st.total_ms = ms_since(t_frame);
     st.draw_path = to_name(m.ctx.draw);
     m.color_valid = true;

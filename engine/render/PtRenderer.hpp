@@ -32,7 +32,8 @@ struct FrameStats {
     double sort_ms = 0;
     double upload_ms = 0;     // CPU: writing the order into the mapped buffer
     double draw_ms = 0;       // GPU timestamps around the fan draw
-    double draw_submit_ms = 0;  // CPU clock: draw submit and wait
+    double draw_submit_ms = 0;  // CPU clock: draw submit and wait (the draw records' gather included)
+    double gather_ms = 0;     // GPU timestamps around the silhouette's draw-record gather (0 in other draws)
     double total_ms = 0;      // CPU wall clock of the whole frame
     std::uint32_t visible = 0;
     // Tets the classification pass covered: the TF's candidates (every tet

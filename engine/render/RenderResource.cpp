@@ -9,7 +9,7 @@ std::string_view resource_name(RenderResource r) {
     static constexpr std::array<std::string_view, static_cast<std::size_t>(RenderResource::Count_)> kNames{
         "mesh",         "cases",        "frame", "tf",           "tf_opaque",    "psi",          "geom",
         "key",          "counters",     "thick", "case_words",   "key_readback", "radix_buffers", "order",
-        "draw_command", "index_stream", "context_mesh", "opaque_depth", "color", "capture"};
+        "draw_command", "index_stream", "draw_records", "context_mesh", "opaque_depth", "color", "capture"};
     return kNames[static_cast<std::size_t>(r)];
 }
 

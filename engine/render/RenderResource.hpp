@@ -30,9 +30,10 @@ enum class RenderResource : std::uint8_t {
     CaseWords,     // classification: case words read back (indexed draw)
     KeyReadback,   // the keys in host memory (CPU sorters)
     RadixBuffers,  // the device sort's key/value/histogram buffers
-    Order,         // the visible tets back to front (pulled draw)
+    Order,         // the visible tets back to front (pulled and silhouette draws)
     DrawCommand,   // indirect fan commands (pulled draw)
     IndexStream,   // the frame's fan triangles in draw order (indexed draw)
+    DrawRecords,   // the drawn tets' vertex inputs in draw order (silhouette draw)
     ContextMesh,   // opaque glTF geometry
     OpaqueDepth,   // its depth image, which cuts the fans
     Color,         // the colour target

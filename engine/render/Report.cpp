@@ -28,6 +28,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
               {"upload", st.upload_ms},
               {"draw_submit", st.draw_submit_ms},
               {"draw_gpu", st.draw_ms},
+              {"gather_gpu", st.gather_ms},
               {"total", st.total_ms}}},
             {"tets_per_second", st.total_ms > 0 ? double(tets) / (st.total_ms * 1e-3) : 0.0}};
 }

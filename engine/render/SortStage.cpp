@@ -15,7 +15,7 @@ namespace ptvk {
 namespace sh = shared;
 using R = RenderResource;
 
-void SortStage::declare(PassGraph& graph, bool gpu_sort, bool indexed) {
+void SortStage::declare(PassGraph& graph, bool gpu_sort, DrawPath draw) {
     // With the device sort the keys never leave the device: no readback,
     // no CPU sort.
     if (gpu_sort) {
@@ -23,7 +23,9 @@ void SortStage::declare(PassGraph& graph, bool gpu_sort, bool indexed) {
         return;
     }
     graph.add({"readback_keys", {R::Key}, {R::KeyReadback}});
-    if (indexed)
+    if (draw == DrawPath::Silhouette)
+        graph.add({"sort_cpu", {R::KeyReadback, R::CaseWords}, {R::IndexStream, R::Order}});
+    else if (draw == DrawPath::Indexed)
         graph.add({"sort_cpu", {R::KeyReadback, R::CaseWords}, {R::IndexStream}});
     else
         graph.add({"sort_cpu", {R::KeyReadback}, {R::Order, R::DrawCommand}});
@@ -66,6 +68,11 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
         PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(indices) * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                                       vk::MemoryUse::Upload, "draw"));
         s->case_host_.resize(n);
+        if (ctx.uses(R::Order)) {
+            PTVK_TRY(s->order_, vk::Buffer::create(dev, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                                   vk::MemoryUse::Upload, "sort"));
+            PTVK_TRY(s->order_view_, vk::create_texel_view(dev, s->order_, VK_FORMAT_R32_UINT, n, "draw order"));
+        }
     } else {
         PTVK_TRY(s->order_, vk::Buffer::create(dev, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                vk::MemoryUse::Upload, "sort"));
@@ -77,13 +84,16 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
 }
 
 void SortStage::add_bindings(const PassContext& ctx, std::vector<vk::Binding>& out) const {
-    if (ctx.uses(R::Order)) out.push_back({sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
+    if (!ctx.uses(R::Order)) return;
+    if (order_view_) out.push_back({sh::BIND_DRAW_ORDER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kAllStages});
+    else out.push_back({sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllStages});
 }
 
 void SortStage::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set) const {
-    if (ctx.uses(R::Order))
-        set.write_buffer(sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                         gpu_sorter_ ? gpu_sorter_->order() : order_.handle());
+    if (!ctx.uses(R::Order)) return;
+    if (order_view_) set.write_texel_buffer(sh::BIND_DRAW_ORDER, order_view_);
+    else set.write_buffer(sh::BIND_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                          gpu_sorter_ ? gpu_sorter_->order() : order_.handle());
 }
 
 void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify, std::uint32_t count) const {
@@ -194,6 +204,8 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
         list.index_count = (silhouette_ ? write_silhouette_indices : write_fan_indices)(
             order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
         index_stream_.flush();
+        // The silhouette's draw records are gathered in this order.
+        if (order_view_ && !order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
     } else {
         if (!order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
         list.commands = commands_;

@@ -8,7 +8,9 @@
 //     buffers;
 //   * CPU sorter, indexed draw: the case words come back with the keys, and
 //     the sorted tets' triangles are written as an index stream
-//     (pt/FanIndexStream);
+//     (pt/FanIndexStream); the silhouette draw's also the order, as a
+//     uniform texel buffer, for the gather of its draw records
+//     (render/DrawRecordPass);
 //   * "gpu-radix": the keys are copied into the device sort's buffers and
 //     never leave the device; the sort writes the order and the commands
 //     itself (shaders/radix_commands.comp), with the same command
@@ -44,7 +46,7 @@ struct FanDrawList {
 
 class SortStage {
 public:
-    static void declare(PassGraph& graph, bool gpu_sort, bool indexed);
+    static void declare(PassGraph& graph, bool gpu_sort, DrawPath draw);
     // `tets`: the tets as uploaded (the indexed draw names their vertices).
     static Result<std::unique_ptr<SortStage>> create(const PassContext& ctx, std::span<const Tet> tets);
     ~SortStage();
@@ -78,6 +80,7 @@ private:
     vk::Fence fence_;
     bool indexed_ = false, silhouette_ = false;
     vk::Buffer key_readback_, case_words_, index_stream_, order_, commands_;
+    vk::BufferView order_view_;  // the silhouette draw's order as texels (after order_: destroyed first)
     std::span<const Tet> tets_;
     std::vector<float> keys_host_;
     std::vector<std::uint32_t> order_host_, case_host_;

@@ -95,8 +95,25 @@ Buffer& Buffer::operator=(Buffer&& o) noexcept {
     return *this;
 }
 
+namespace {
+// Bytes per texel of the formats the shaders read as texel buffers; 0 for
+// any other.
+VkDeviceSize texel_bytes(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R32_SFLOAT: return 4;
+    case VK_FORMAT_R32G32B32A32_UINT:
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    default: return 0;
+    }
+}
+}  // namespace
+
 Result<BufferView> create_texel_view(Device& device, const Buffer& buffer, VkFormat format, VkDeviceSize count,
                                      const std::string& what) {
+    const VkDeviceSize bytes = texel_bytes(format);
+    if (bytes == 0)
+        return Error{what + ": format " + std::to_string(int(format)) + " is not a 32-bit texel buffer format"};
     VkFormatProperties fp{};
     vkGetPhysicalDeviceFormatProperties(device.physical(), format, &fp);
     if (!(fp.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
@@ -107,14 +124,14 @@ Result<BufferView> create_texel_view(Device& device, const Buffer& buffer, VkFor
     if (count > most)
         return Error{what + ": " + std::to_string(count) + " records, more than the " + std::to_string(most) +
                      " texels '" + device.info().name + "' holds in one texel buffer (maxTexelBufferElements)"};
-    if (count == 0 || count * 16 > buffer.size())
-        return Error{what + ": a texel view of " + std::to_string(count) + " 16-byte texels over a " +
-                     std::to_string(buffer.size()) + "-byte buffer"};
+    if (count == 0 || count * bytes > buffer.size())
+        return Error{what + ": a texel view of " + std::to_string(count) + " " + std::to_string(bytes) +
+                     "-byte texels over a " + std::to_string(buffer.size()) + "-byte buffer"};
     VkBufferViewCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
     ci.buffer = buffer.handle();
     ci.format = format;
     ci.offset = 0;
-    ci.range = count * 16;
+    ci.range = count * bytes;
     VkBufferView view = VK_NULL_HANDLE;
     PTVK_VK_TRY(vkCreateBufferView(device, &ci, nullptr, &view), "vkCreateBufferView");
     return BufferView(device, view);

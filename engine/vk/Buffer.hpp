@@ -63,8 +63,9 @@ private:
 // index is a loop over the lanes with a branch per lane and component.
 using BufferView = Handle<VkBufferView, vkDestroyBufferView>;
 
-// A view of the first `count` (>= 1) texels of `buffer` as `format`, a
-// 16-byte format (four 32-bit components). Fails, naming `what`, when the
+// A view of the first `count` (>= 1) texels of `buffer` as `format`, one
+// or four 32-bit components (R32 or R32G32B32A32, UINT or SFLOAT; any other
+// is refused). Fails, naming `what`, when the
 // device cannot read that format from a texel buffer or holds fewer texels
 // in one, or the buffer is smaller.
 Result<BufferView> create_texel_view(Device& device, const Buffer& buffer, VkFormat format, VkDeviceSize count,

@@ -21,6 +21,23 @@ TEST_F(VkTest, TexelViewCoversTheRecordsAskedFor) {
     }
 }
 
+// A one-component view (the silhouette draw's order, R32UI) is sized by
+// its 4-byte texels: 16 fit a 64-byte buffer, 17 do not (sized as 16-byte
+// texels, 16 would be refused; unsized, 17 would read past the end).
+// A format the shaders never read as texels is refused by name.
+TEST_F(VkTest, TexelViewSizesOneComponentTexels) {
+    auto buf = vk::Buffer::create(*device, 64, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryUse::Upload, "test");
+    ASSERT_TRUE(buf.ok()) << buf.error().message;
+    auto view = vk::create_texel_view(*device, *buf, VK_FORMAT_R32_UINT, 16, "the test's order");
+    ASSERT_TRUE(view.ok()) << view.error().message;
+    auto past = vk::create_texel_view(*device, *buf, VK_FORMAT_R32_UINT, 17, "the test's order");
+    ASSERT_FALSE(past.ok());
+    EXPECT_NE(past.error().message.find("4-byte texels"), std::string::npos) << past.error().message;
+    auto other = vk::create_texel_view(*device, *buf, VK_FORMAT_R8G8B8A8_UNORM, 4, "the test's order");
+    ASSERT_FALSE(other.ok());
+    EXPECT_NE(other.error().message.find("the test's order"), std::string::npos) << other.error().message;
+}
+
 // A mesh with more records than one texel buffer holds gets an error that
 // names the records and the device limit, before any view is created
 // (without the check, vkCreateBufferView would be called out of its

@@ -57,19 +57,21 @@ TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
     std::vector<std::uint32_t> out(c.order.size() * kSilhouetteIndicesPerTet, 0xdeadbeef);
     const std::uint32_t n = write_silhouette_indices(c.order, c.words.data(), c.tets, V, out.data());
     // 2 + 2 + 1 + 1 + 1 triangles; the first vertex of each is the tet's
-    // provoking vertex V + t (it stands at corner a).
+    // provoking vertex V + i, i its draw position (the vertex stage reads
+    // the tet's record i; it stands at corner a). A near-plane tet's
+    // corners stay by tet id.
     ASSERT_EQ(n, 3u * 7u);
     const std::vector<std::uint32_t> want = {
-        // tet 4, near plane: corners V + T + 16 ..
+        // position 0, tet 4, near plane: corners V + T + 16 ..
         V + T + 16, V + T + 17, V + T + 18, V + T + 16, V + T + 18, V + T + 19,
-        // tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): outline a c b d as a c b, a b d
+        // position 1, tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): outline a c b d as a c b, a b d
         V + 1, 21, 22, V + 1, 22, 20,
-        // tet 0, class 1, (a, b, c) = (10, 11, 12): a b c
-        V + 0, 11, 12,
-        // tet 3, class 4, (a, c, d) = (42, 40, 41): a c d
+        // position 2, tet 0, class 1, (a, b, c) = (10, 11, 12): a b c
+        V + 2, 11, 12,
+        // position 3, tet 3, class 4, (a, c, d) = (42, 40, 41): a c d
         V + 3, 40, 41,
-        // tet 2, class 3, (a, b, c) = (31, 30, 33): a c b
-        V + 2, 33, 30};
+        // position 4, tet 2, class 3, (a, b, c) = (31, 30, 33): a c b
+        V + 4, 33, 30};
     EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
     EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
     std::uint32_t one = 7;
@@ -78,7 +80,8 @@ TEST(FanIndexStream, EveryClassGetsItsOutlineInDrawOrder) {
 }
 
 // A tet whose case word has PT_SLIVER_FAN writes its fan triangles in the
-// silhouette draw, each from its own piece vertex V + 5T + 4t + k (at T):
+// silhouette draw, each from its own piece vertex V + 5T + 4i + k (at T; i
+// the tet's draw position):
 // the rasteriser then covers each piece as the fan draw does.
 TEST(FanIndexStream, SliverFansGetTheirFanTrianglesInTheSilhouetteDraw) {
     FiveClasses c;
@@ -90,14 +93,14 @@ TEST(FanIndexStream, SliverFansGetTheirFanTrianglesInTheSilhouetteDraw) {
     const std::vector<std::uint32_t> want = {
         // tet 4, near plane: no sliver bit, as before
         V + T + 16, V + T + 17, V + T + 18, V + T + 16, V + T + 18, V + T + 19,
-        // tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): pieces a c, c b, b d, d a
+        // position 1, tet 1, class 2, (a, b, c, d) = (23, 22, 21, 20): pieces a c, c b, b d, d a
         P + 4, 23, 21, P + 5, 21, 22, P + 6, 22, 20, P + 7, 20, 23,
-        // tet 0, class 1, (a, b, c) = (10, 11, 12): pieces a b, b c, c a
-        P + 0, 10, 11, P + 1, 11, 12, P + 2, 12, 10,
-        // tet 3, class 4: its one triangle is its fan already (T c d)
+        // position 2, tet 0, class 1, (a, b, c) = (10, 11, 12): pieces a b, b c, c a
+        P + 8, 10, 11, P + 9, 11, 12, P + 10, 12, 10,
+        // position 3, tet 3, class 4: its one triangle is its fan already (T c d)
         V + 3, 40, 41,
-        // tet 2, class 3, (a, b, c) = (31, 30, 33): pieces a c, c b
-        P + 8, 31, 33, P + 9, 33, 30};
+        // position 4, tet 2, class 3, (a, b, c) = (31, 30, 33): pieces a c, c b
+        P + 16, 31, 33, P + 17, 33, 30};
     EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + n), want);
     EXPECT_EQ(out[n], 0xdeadbeefu) << "nothing written past the count";
     EXPECT_LT(*std::max_element(want.begin(), want.end()), silhouette_vertex_ids(V, T))

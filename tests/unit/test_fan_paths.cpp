@@ -13,6 +13,7 @@
 #include "pt/FanIndexStream.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <random>
 
 #include <cmath>
@@ -197,9 +198,9 @@ TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
 }
 
 // The silhouette draw is the default; the pulled one builds neither the index
-// stream nor the thick vertices, the two index-stream draws no order
-// buffer or static fan pattern, and the silhouette's index stream holds
-// half the indices.
+// stream nor the thick vertices, the indexed draw no order buffer, the
+// silhouette its draw records and no thick vertex, neither a static fan
+// pattern, and the silhouette's index stream holds half the indices.
 TEST_F(VkTest, EachFanDrawCreatesOnlyItsOwnResources) {
     const TetMesh mesh = blob_grid();
     Scene s = basic_scene(16, 16, Colouring::Average);
@@ -214,21 +215,32 @@ TEST_F(VkTest, EachFanDrawCreatesOnlyItsOwnResources) {
     };
     std::uint64_t bytes[2] = {0, 0};
     for (int i = 0; i < 2; ++i) {
-        s.render.draw = i == 0 ? DrawPath::Silhouette : DrawPath::Indexed;
+        const bool silhouette = i == 0;
+        s.render.draw = silhouette ? DrawPath::Silhouette : DrawPath::Indexed;
         auto r = PtRenderer::create(*device, mesh, s);
         ASSERT_TRUE(r.ok()) << r.error().message;
         bytes[i] = device_bytes();
         const auto names = (*r)->resource_names();
-        EXPECT_TRUE(has(names, "index_stream") && has(names, "thick") && has(names, "case_words"));
-        EXPECT_FALSE(has(names, "order") || has(names, "draw_command"));
+        EXPECT_TRUE(has(names, "index_stream") && has(names, "case_words"));
+        EXPECT_FALSE(has(names, "draw_command"));
+        // The silhouette's vertex stage reads its records in draw order
+        // (gathered by tet from the sort's order); the classification writes
+        // the indexed draw's thick vertex only.
+        EXPECT_EQ(has(names, "draw_records"), silhouette);
+        EXPECT_EQ(has(names, "order"), silhouette);
+        EXPECT_EQ(has(names, "thick"), !silhouette);
     }
-    // 6 indices a tet at most instead of 12, 4 bytes each, with room for
-    // 1/64 of the tets as sliver fans (allocations round up to their
-    // alignment).
+    // The silhouette's index stream: 6 indices a tet at most instead of 12,
+    // 4 bytes each, with room for 1/64 of the tets as sliver fans; its
+    // records (48 bytes a grid texel) instead of the thick vertex (32), and
+    // the order (4 bytes a tet). Allocations round up to their alignment.
     const double saved = double(bytes[1]) - double(bytes[0]);
     const auto n = static_cast<std::uint32_t>(mesh.tet_count());
-    const double want = 4.0 * (double(kFanIndicesPerTet) * n - double(silhouette_index_capacity(n, n / 64)));
-    EXPECT_NEAR(saved, want, 0.02 * want);
+    const std::uint32_t grid_w = std::bit_ceil(static_cast<std::uint32_t>(std::ceil(std::sqrt(double(n)))));
+    const double texels = double(grid_w) * double((n + grid_w - 1) / grid_w);
+    const double want = 4.0 * (double(kFanIndicesPerTet) * n - double(silhouette_index_capacity(n, n / 64))) +
+                        (32.0 - 48.0) * texels - 4.0 * n;
+    EXPECT_NEAR(saved, want, 0.02 * std::abs(want) + 1024.0);
     s.render.draw = DrawPath::Pull;
     auto pull = PtRenderer::create(*device, mesh, s);
     ASSERT_TRUE(pull.ok()) << pull.error().message;
