@@ -35,9 +35,6 @@ layout(location = 0) out uvec4 out_ids;
 layout(location = 1) out vec4 out_clip;
 layout(location = 2) out vec4 out_ray;
 
-// Element k of v by selects (a vector indexed per lane is a gather lane by
-// lane on llvmpipe).
-uint pick(uvec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? v.z : v.w); }
 
 void main() {
     const uint p = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);

@@ -55,10 +55,6 @@ layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 
 
 #include "near_plane_corner.glsl"
 
-// Element k of v by selects (a vector indexed per lane is a gather lane by
-// lane on llvmpipe).
-uint pick(uvec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? v.z : v.w); }
-
 // h of a clip position (fan_silhouette_interface.glsl).
 float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1.0 / clip.w; }
 

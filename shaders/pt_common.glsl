@@ -37,6 +37,10 @@ uint case_class(uint word) { return word & PT_CLASS_MASK; }
 // Vertex k (0..3 = a, b, c, d) of the case permutation.
 uint case_vertex(uint word, uint k) { return (word >> (PT_ORDER_SHIFT + 2u * k)) & 3u; }
 
+// Element k (0..3) of v by selects: a vector or local array indexed by a
+// per-lane value is a gather lane by lane on llvmpipe.
+uint pick(uvec4 v, uint k) { return k < 2u ? (k == 0u ? v.x : v.y) : (k == 2u ? v.z : v.w); }
+
 // The 2D cross product [u x v] (twice the signed area of the triangle 0 u v).
 float cross2(vec2 u, vec2 v) { return u.x * v.y - u.y * v.x; }
 
