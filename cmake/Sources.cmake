@@ -73,6 +73,7 @@ set(PTVK_BASE_SOURCES
     engine/pt/FanIndexStream.cpp
     engine/pt/OpticalModel.cpp
     engine/pt/PsiTable.cpp
+    engine/pt/ScreenRegions.cpp
     engine/pt/Sorter.cpp)
 
 # GLSL stages compiled to SPIR-V (the .glsl and .h files they include are tracked by depfiles)
@@ -177,6 +178,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_explorer_camera.cpp
     tests/unit/test_fan_index_stream.cpp
     tests/unit/test_fan_paths.cpp
+    tests/unit/test_screen_regions.cpp
     tests/unit/test_gltf_scene.cpp
     tests/unit/test_golden.cpp
     tests/unit/test_gpu_radix.cpp

@@ -140,6 +140,26 @@ bool sliver_fan(uint cls, vec2 T, vec2 pa, vec2 pb, vec2 pc, vec2 pd) {
 }
 #endif
 
+#if PT_WRITE_THICK == 2
+// The range of the silhouette draw's screen regions (engine/pt/
+// ScreenRegions.hpp) that the bounding box of the projected vertices (NDC),
+// widened by the frame's margin, touches: first and last column, first and
+// last row, PT_REGION_BITS each. A box that is not finite (never for a
+// tet in front of the eye; kept exact anyway) takes every region.
+uint screen_regions(vec2 pa, vec2 pb, vec2 pc, vec2 pd) {
+    const vec2 lo = min(min(pa, pb), min(pc, pd)), hi = max(max(pa, pb), max(pc, pd));
+    const vec2 last = frame.region_last.xy;
+    vec2 r0 = clamp(floor((lo + 1.0) * frame.region_scale.xy - frame.region_scale.zw), vec2(0.0), last);
+    vec2 r1 = clamp(floor((hi + 1.0) * frame.region_scale.xy + frame.region_scale.zw), vec2(0.0), last);
+    if (any(isnan(lo)) || any(isnan(hi)) || any(isinf(lo)) || any(isinf(hi))) {
+        r0 = vec2(0.0);
+        r1 = last;
+    }
+    const uvec2 a = uvec2(r0), b = uvec2(r1);
+    return a.x | (b.x << PT_REGION_BITS) | (a.y << (2u * PT_REGION_BITS)) | (b.y << (3u * PT_REGION_BITS));
+}
+#endif
+
 void main() {
     const uint tet = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);
     if (tet >= frame.classified_count) return;
@@ -161,6 +181,7 @@ void main() {
     vec4 thick_clip = vec4(0.0), thick_ray = vec4(0.0);
 #endif
     bool sliver = false;
+    uint regions = 0u;  // the silhouette's screen-region range (PT_REGION_SHIFT)
     vec4 clip[4];
     vec2 p[4];
     bool behind = false;
@@ -277,6 +298,7 @@ void main() {
             // computes (draw_records.frag), and a sliver's test is a
             // threshold of two sub-pixel steps.
             sliver = SLIVER_FANS && sliver_fan(cls, c2 ? pa + u * ab : pd, pa, pb, pc, pd);
+            regions = screen_regions(pa, pb, pc, pd);
 #endif
         }
     }
@@ -290,7 +312,9 @@ void main() {
     // The CPU counts the classes from these (the indexed draw reads them
     // back anyway): the case word with PT_SLIVER_FAN, or the counter slot
     // of a tet not drawn.
-    out_case = slot >= 1u && slot <= 4u ? (floatBitsToUint(geom.w) & 0xffffu) | (sliver ? PT_SLIVER_FAN : 0u) : slot;
+    out_case = slot >= 1u && slot <= 4u
+                   ? (floatBitsToUint(geom.w) & 0xffffu) | (sliver ? PT_SLIVER_FAN : 0u) | (regions << PT_REGION_SHIFT)
+                   : slot;
 #else
     count_class(slot);
 #endif

@@ -20,4 +20,6 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
     uint grid_shift;
     uint subpixel_steps;
     vec4 tf_constant;
+    vec4 region_scale;
+    vec4 region_last;
 } frame;

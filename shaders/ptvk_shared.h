@@ -47,6 +47,12 @@ PTVK_CONST uint PT_ORDER_SHIFT = 8u;
 // outline edge: the silhouette draw then draws that tet's fan triangles,
 // not its outline (FanIndexStream.hpp, fan_silhouette_vertex.glsl).
 PTVK_CONST uint PT_SLIVER_FAN = 64u;
+// Also in that case word, for the silhouette draw's screen regions
+// (engine/pt/ScreenRegions.hpp): the range of regions the tet's projected
+// vertices touch, 4 bits each from bit PT_REGION_SHIFT, first and last
+// column, first and last row (at most 16 regions a side).
+PTVK_CONST uint PT_REGION_SHIFT = 16u;
+PTVK_CONST uint PT_REGION_BITS = 4u;
 
 // ---------------------------------------------------------------- records
 // The classification pass writes, per tet, one texel of each image (colour
@@ -202,6 +208,10 @@ struct PtFrame {
     uint grid_shift;    // log2 grid_width: the grid is a power of two wide, so a tet's texel is a shift and a mask
     uint subpixel_steps;  // 2^subPixelPrecisionBits: the rasteriser snaps vertices to 1 / subpixel_steps of a pixel
     vec4 tf_constant;   // every TF texel when they are all equal (rgb colour, a = tau): FanPass's kConstantTf variant reads this, not the texture
+    // The silhouette draw's screen regions (ScreenRegions.hpp): region
+    // coordinate = (ndc + 1) * xy, widened by zw regions (the margin).
+    vec4 region_scale;
+    vec4 region_last;   // xy = the last region column and row, as floats; zw unused
 };
 
 #ifdef __cplusplus

@@ -13,16 +13,20 @@ namespace {
 // k); (a, b, c, d) are the case's permutation of its vertices. j is the
 // tet's id t, or with `by_position` its draw position (its index in
 // `order`: the silhouette draw reads its records in draw order).
+// `positions`: the indices into `order` to visit, ascending; empty: all.
+// `words_by_position`: case_words[i] is the word of order[i], not of tet i.
 template <class PerClass>
-std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
-                            std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out,
-                            bool by_position, PerClass per_class) {
+std::uint32_t write_indices(std::span<const std::uint32_t> order, std::span<const std::uint32_t> positions,
+                            const std::uint32_t* case_words, std::span<const Tet> tets, std::uint32_t vertex_count,
+                            std::uint32_t* out, bool by_position, bool words_by_position, PerClass per_class) {
     namespace sh = shared;
     const auto tet_count = static_cast<std::uint32_t>(tets.size());
     std::uint32_t* const begin = out;
-    for (std::uint32_t i = 0; i < order.size(); ++i) {
+    const std::size_t n = positions.empty() ? order.size() : positions.size();
+    for (std::size_t visit = 0; visit < n; ++visit) {
+        const std::uint32_t i = positions.empty() ? static_cast<std::uint32_t>(visit) : positions[visit];
         const std::uint32_t t = order[i];
-        const std::uint32_t word = case_words[t];
+        const std::uint32_t word = case_words[words_by_position ? i : t];
         const std::uint32_t cls = word & sh::PT_CLASS_MASK;
         if (cls == 5) {
             const std::uint32_t q = vertex_count + tet_count + 4 * t;
@@ -50,7 +54,7 @@ std::uint32_t write_indices(std::span<const std::uint32_t> order, const std::uin
 
 std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                 std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    return write_indices(order, case_words, tets, vertex_count, out, false,
+    return write_indices(order, {}, case_words, tets, vertex_count, out, false, false,
                          [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
                             auto& tri) {
                              switch (word & shared::PT_CLASS_MASK) {
@@ -62,29 +66,42 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
                          });
 }
 
+namespace {
+// The first vertex V + i (i the draw position) is the provoking vertex at
+// corner a (class 4: T); a sliver fan's pieces have their own, at T.
+void silhouette_of(std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, auto& tri) {
+    const std::uint32_t cls = word & shared::PT_CLASS_MASK;
+    if ((word & shared::PT_SLIVER_FAN) && cls <= 3) {
+        switch (cls) {
+        case 1: tri(a, b, 0); tri(b, c, 1); tri(c, a, 2); break;
+        case 2: tri(a, c, 0); tri(c, b, 1); tri(b, d, 2); tri(d, a, 3); break;
+        default: tri(a, c, 0); tri(c, b, 1); break;  // class 3
+        }
+        return;
+    }
+    switch (cls) {
+    case 1: tri(b, c); break;
+    case 2: tri(c, b); tri(b, d); break;
+    case 3: tri(c, b); break;
+    default: tri(c, d); break;  // class 4
+    }
+}
+}  // namespace
+
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
-    // The first vertex V + i (i the draw position) is the provoking vertex
-    // at corner a (class 4: T); a sliver fan's pieces have their own, at T.
-    return write_indices(order, case_words, tets, vertex_count, out, true,
+    return write_indices(order, {}, case_words, tets, vertex_count, out, true, false,
                          [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
-                            auto& tri) {
-                             const std::uint32_t cls = word & shared::PT_CLASS_MASK;
-                             if ((word & shared::PT_SLIVER_FAN) && cls <= 3) {
-                                 switch (cls) {
-                                 case 1: tri(a, b, 0); tri(b, c, 1); tri(c, a, 2); break;
-                                 case 2: tri(a, c, 0); tri(c, b, 1); tri(b, d, 2); tri(d, a, 3); break;
-                                 default: tri(a, c, 0); tri(c, b, 1); break;  // class 3
-                                 }
-                                 return;
-                             }
-                             switch (cls) {
-                             case 1: tri(b, c); break;
-                             case 2: tri(c, b); tri(b, d); break;
-                             case 3: tri(c, b); break;
-                             default: tri(c, d); break;  // class 4
-                             }
-                         });
+                            auto& tri) { silhouette_of(word, a, b, c, d, tri); });
+}
+
+std::uint32_t write_silhouette_indices_at(std::span<const std::uint32_t> order,
+                                          std::span<const std::uint32_t> positions,
+                                          const std::uint32_t* position_words, std::span<const Tet> tets,
+                                          std::uint32_t vertex_count, std::uint32_t* out) {
+    return write_indices(order, positions, position_words, tets, vertex_count, out, true, true,
+                         [](std::uint32_t word, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                            auto& tri) { silhouette_of(word, a, b, c, d, tri); });
 }
 
 }  // namespace ptvk

@@ -68,5 +68,14 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
 // silhouette_index_capacity entries.
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
+// The silhouette draw's triangles of the tets at `positions` (ascending
+// indices into `order`, one screen region's: pt/ScreenRegions), with the
+// same draw-position ids as above; `position_words[i]` is the case word of
+// tet order[i] (read in draw order, where case_words[order[i]] would be a
+// cache miss a tet).
+std::uint32_t write_silhouette_indices_at(std::span<const std::uint32_t> order,
+                                          std::span<const std::uint32_t> positions,
+                                          const std::uint32_t* position_words, std::span<const Tet> tets,
+                                          std::uint32_t vertex_count, std::uint32_t* out);
 
 }  // namespace ptvk

@@ -28,7 +28,11 @@ static_assert(offsetof(PtFrame, classified_count) == 324);
 static_assert(offsetof(PtFrame, grid_shift) == 328);
 static_assert(offsetof(PtFrame, subpixel_steps) == 332);
 static_assert(offsetof(PtFrame, tf_constant) == 336);
-static_assert(sizeof(PtFrame) == 352);
+static_assert(offsetof(PtFrame, region_scale) == 352);
+static_assert(offsetof(PtFrame, region_last) == 368);
+static_assert(sizeof(PtFrame) == 384);
+static_assert(shared::PT_REGION_SHIFT >= shared::PT_ORDER_SHIFT + 8 && shared::PT_REGION_SHIFT + 4 * shared::PT_REGION_BITS <= 32,
+              "the region range lies above the permutation, in the case word");
 static_assert(shared::PT_CASE_COUNT == 81 && shared::PT_CASE_COUNT <= 21 * 4, "case table fits uvec4[21]");
 static_assert(shared::PT_ORDER_SHIFT + 8 <= shared::PT_CASE_INDEX_SHIFT, "case word fields must not overlap");
 static_assert((shared::PT_SLIVER_FAN & (shared::PT_CLASS_MASK | shared::PT_FAN_MASK << shared::PT_FAN_SHIFT)) == 0 &&

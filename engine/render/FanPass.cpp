@@ -210,7 +210,15 @@ void FanPass::record_draw(VkCommandBuffer cmd, const ColorTarget& target, const 
     }
     if (list.indexed) {
         vkCmdBindIndexBuffer(cmd, list.index_stream, 0, VK_INDEX_TYPE_UINT32);
-        if (list.index_count > 0) vkCmdDrawIndexed(cmd, list.index_count, 1, 0, 0, 0);
+        if (list.regions.empty() && list.index_count > 0) vkCmdDrawIndexed(cmd, list.index_count, 1, 0, 0, 0);
+        // The silhouette's screen regions, one after another, each under its
+        // scissor (pt/ScreenRegions: the same fragments in the same order
+        // per pixel as one draw).
+        for (const RegionDraw& r : list.regions) {
+            const VkRect2D sc{{r.scissor.x, r.scissor.y}, {r.scissor.width, r.scissor.height}};
+            vkCmdSetScissor(cmd, 0, 1, &sc);
+            vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, 0, 0);
+        }
     } else {
         vkCmdBindIndexBuffer(cmd, fan_indices_, 0, VK_INDEX_TYPE_UINT16);
         if (list.draws > 0)

@@ -47,6 +47,9 @@ struct FrameStats {
     // outline, for a piece thinner than the rasteriser's snap
     // (PT_SLIVER_FAN in ptvk_shared.h); 0 in the other draws.
     std::uint32_t sliver_fans = 0;
+    // Silhouette draw: the screen regions drawn one after another
+    // (pt/ScreenRegions.hpp); 0 when the whole screen is one draw.
+    std::uint32_t region_draws = 0;
     std::string sorter;
     std::string draw_path;  // "indexed", "silhouette" or "pull" (render.draw; gpu-radix always pulls)
     std::string draw_variant;  // the fan pipeline the frame drew with (FanPass::variant_name)

@@ -17,6 +17,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
             {"classified", st.classified},
             {"classes", classes},
             {"sliver_fans", st.sliver_fans},
+            {"region_draws", st.region_draws},
             {"sorter", st.sorter},
             {"draw_path", st.draw_path},
             {"draw_variant", st.draw_variant},

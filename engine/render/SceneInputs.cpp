@@ -2,6 +2,7 @@
 
 #include "pt/CaseTable.hpp"
 #include "pt/PsiTable.hpp"
+#include "pt/ScreenRegions.hpp"
 #include "scene/TfTexels.hpp"
 #include "vk/Upload.hpp"
 
@@ -253,6 +254,9 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     f.clip_planes = {float(cam.near_plane), float(cam.far_plane), 0.0f, 0.0f};
     f.pixel_ray = {float(2.0 / scene.image.width), float(2.0 / scene.image.height), 0.0f, 0.0f};
     f.subpixel_steps = 1u << std::min(ctx.dev().limits().subPixelPrecisionBits, 16u);
+    const ScreenRegions regions(scene.image.width, scene.image.height);
+    f.region_scale = regions.frame_scale();
+    f.region_last = regions.frame_last();
     if (!cam.ortho)
         f.ray_offset = {float(cam.proj[2][0]), float(cam.proj[2][1]), float(1.0 / cam.proj[0][0]),
                         float(1.0 / cam.proj[1][1])};

@@ -41,6 +41,8 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
     s->indexed_ = ctx.uses(R::IndexStream);
     s->silhouette_ = ctx.draw == DrawPath::Silhouette;
     s->tets_ = tets;
+    if (s->silhouette_ && ctx.scene->render.screen_regions)
+        s->regions_ = std::make_unique<ScreenRegions>(ctx.scene->image.width, ctx.scene->image.height);
     if (ctx.uses(R::RadixBuffers)) {
         GpuRadixOptions go;
         go.capacity = n;
@@ -177,10 +179,7 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
             ++st.per_class[case_host_[i] & sh::PT_CLASS_MASK];
             slivers += (case_host_[i] & sh::PT_SLIVER_FAN) != 0;
         }
-        if (silhouette_) {
-            st.sliver_fans = slivers;
-            PTVK_CHECK_OK(reserve_indices(ctx, silhouette_index_capacity(count, slivers)));
-        }
+        if (silhouette_) st.sliver_fans = slivers_ = slivers;
     } else {
         classify.counters().read(st.per_class.data(), sizeof(st.per_class));
     }
@@ -198,11 +197,22 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     FanDrawList list;
     if (indexed_) {
         // The frame's triangles (or outlines) in draw order (FanIndexStream.hpp).
-        auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
         list.indexed = true;
+        // By screen region when the order is an exact one, which scatters a
+        // tile's triangles; a bucket order keeps mesh order within a slab,
+        // coherent on the screen already, where one draw measured faster.
+        if (regions_ && sorter_->last_was_exact()) {
+            PTVK_TRY(list.index_count, write_region_indices(ctx, list));
+            st.region_draws = static_cast<std::uint32_t>(list.regions.size());
+        } else if (silhouette_) {
+            PTVK_CHECK_OK(reserve_indices(ctx, silhouette_index_capacity(order_host_.size(), slivers_)));
+            list.index_count = write_silhouette_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count,
+                                                        static_cast<std::uint32_t*>(index_stream_.mapped()));
+        } else {
+            list.index_count = write_fan_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count,
+                                                 static_cast<std::uint32_t*>(index_stream_.mapped()));
+        }
         list.index_stream = index_stream_;
-        list.index_count = (silhouette_ ? write_silhouette_indices : write_fan_indices)(
-            order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
         index_stream_.flush();
         // The silhouette's draw records are gathered in this order.
         if (order_view_ && !order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
@@ -215,12 +225,40 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     return list;
 }
 
+// The silhouette's triangles region by region (pt/ScreenRegions): each
+// region's tets back to front, drawn under its scissor. When the regions'
+// listings would take more than twice the indices of one draw (big tets on
+// a small screen, or many near-plane tets, which every region lists), one
+// draw over the whole screen writes each tet once instead.
+Result<std::uint32_t> SortStage::write_region_indices(const PassContext& ctx, FanDrawList& list) {
+    regions_->bin(order_host_, case_host_.data());
+    // Room for every listed tet, a sliver fan's listings at its full fan;
+    // at most twice the room of one draw (reserve_indices' bound).
+    const std::uint64_t whole = silhouette_index_capacity(order_host_.size(), slivers_);
+    const std::uint64_t split_room = silhouette_index_capacity(regions_->listed(), regions_->listed_sliver_fans());
+    const bool split = split_room <= 2 * whole;
+    PTVK_CHECK_OK(reserve_indices(ctx, split ? split_room : whole));
+    auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
+    if (!split) return write_silhouette_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
+    std::uint32_t written = 0;
+    for (std::uint32_t r = 0; r < regions_->count(); ++r) {
+        const auto& at = regions_->positions(r);
+        if (at.empty()) continue;
+        const std::uint32_t n =
+            write_silhouette_indices_at(order_host_, at, regions_->position_words(), tets_, ctx.vertex_count, out + written);
+        if (n > 0) list.regions.push_back({written, n, regions_->rect(r)});
+        written += n;
+    }
+    return written;
+}
+
 // The silhouette draw's index stream (made with room for 1/64 of the tets
 // as sliver fans) grows when a frame's sliver fans, which write their full
-// fan, need more; the last frame's draw is done (submit_and_wait).
+// fan, or its screen regions' tets listed twice need more; the last frame's
+// draw is done (submit_and_wait).
 Result<void> SortStage::reserve_indices(const PassContext& ctx, std::uint64_t indices) {
     if (indices * 4 <= index_stream_.size()) return success();
-    const std::uint64_t most = std::uint64_t(ctx.tet_count) * kFanIndicesPerTet;
+    const std::uint64_t most = 2 * std::uint64_t(ctx.tet_count) * kFanIndicesPerTet;
     const std::uint64_t grown = std::min(most, indices + indices / 32);  // room for a few more next frame
     PTVK_TRY(index_stream_, vk::Buffer::create(ctx.dev(), grown * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                                vk::MemoryUse::Upload, "draw"));

@@ -19,6 +19,7 @@
 
 #include "core/Result.hpp"
 #include "mesh/TetMesh.hpp"
+#include "pt/ScreenRegions.hpp"
 #include "pt/SharedLayout.hpp"
 #include "render/PassContext.hpp"
 #include "render/PtRenderer.hpp"
@@ -35,11 +36,18 @@ class GpuRadixSorter;
 class Sorter;
 
 // What the fan draw reads from the sort: an index stream with its length,
-// or the indirect commands and how many there are.
+// or the indirect commands and how many there are. The silhouette's stream
+// is drawn region by region, each range under its scissor, when `regions`
+// is not empty (pt/ScreenRegions).
+struct RegionDraw {
+    std::uint32_t first_index = 0, index_count = 0;
+    ScreenRect scissor;
+};
 struct FanDrawList {
     bool indexed = false;
     VkBuffer index_stream = VK_NULL_HANDLE;
     std::uint32_t index_count = 0;
+    std::vector<RegionDraw> regions;
     VkBuffer commands = VK_NULL_HANDLE;
     std::uint32_t draws = 0;
 };
@@ -71,6 +79,7 @@ private:
                                       FrameStats& st);
     Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                    FrameStats& st);
+    Result<std::uint32_t> write_region_indices(const PassContext& ctx, FanDrawList& list);
     std::uint32_t write_fan_commands(std::uint32_t visible);
     Result<void> reserve_indices(const PassContext& ctx, std::uint64_t indices);
 
@@ -82,6 +91,8 @@ private:
     vk::Buffer key_readback_, case_words_, index_stream_, order_, commands_;
     vk::BufferView order_view_;  // the silhouette draw's order as texels (after order_: destroyed first)
     std::span<const Tet> tets_;
+    std::unique_ptr<ScreenRegions> regions_;  // the silhouette draw's
+    std::uint32_t slivers_ = 0;               // this frame's sliver fans (silhouette)
     std::vector<float> keys_host_;
     std::vector<std::uint32_t> order_host_, case_host_;
 };

@@ -109,6 +109,11 @@ struct RenderOptions {
     // lies in a run of the TF where tau is zero (it contributes exactly
     // nothing); reported as "transparent".
     bool cull_transparent = true;
+    // The silhouette draw region by region of the screen, each under its
+    // scissor, in the frames whose sort is exact (pt/ScreenRegions.hpp: the
+    // same image, drawn faster on llvmpipe); false draws the whole screen
+    // at once.
+    bool screen_regions = true;
     // Benchmarks: also build the raster-only baseline (the same triangles
     // with trivial shaders; PtRenderer::render_raster_baseline).
     bool raster_baseline = false;

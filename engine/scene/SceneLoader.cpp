@@ -337,6 +337,7 @@ Result<void> read_render(const json& j, const Ctx& ctx, RenderOptions& o) {
     PTVK_CHECK_OK(r.boolean("raster_baseline", o.raster_baseline));
     PTVK_CHECK_OK(r.named("draw", o.draw));
     PTVK_CHECK_OK(r.boolean("cull_transparent", o.cull_transparent));
+    PTVK_CHECK_OK(r.boolean("screen_regions", o.screen_regions));
     return r.finish();
 }
 

@@ -114,6 +114,39 @@ TEST(FanIndexStream, SliverFansGetTheirFanTrianglesInTheSilhouetteDraw) {
     EXPECT_EQ(fan, plain_fan);
 }
 
+// A screen region's part of the silhouette stream (pt/ScreenRegions): the
+// tets at the given positions, with the words read by position, write
+// exactly their triangles of the whole stream, with the same draw-position
+// ids (a writer that numbered them within the region, or read the word of
+// tet i instead of position i, fails).
+TEST(FanIndexStream, ARegionWritesItsPositionsTrianglesOfTheWholeStream) {
+    FiveClasses c;
+    c.words[0] |= shared::PT_SLIVER_FAN;
+    std::vector<std::uint32_t> whole(silhouette_index_capacity(c.order.size(), 1));
+    const std::uint32_t n = write_silhouette_indices(c.order, c.words.data(), c.tets, c.V, whole.data());
+    whole.resize(n);
+    std::vector<std::uint32_t> words(c.order.size());
+    for (std::size_t i = 0; i < c.order.size(); ++i) words[i] = c.words[c.order[i]];
+    // Per position, its slice of the whole stream.
+    std::vector<std::vector<std::uint32_t>> slices(c.order.size());
+    std::uint32_t at = 0;
+    for (std::size_t i = 0; i < c.order.size(); ++i) {
+        std::vector<std::uint32_t> one(kFanIndicesPerTet);
+        const std::uint32_t positions[] = {static_cast<std::uint32_t>(i)};
+        const std::uint32_t k = write_silhouette_indices_at(c.order, positions, words.data(), c.tets, c.V, one.data());
+        slices[i].assign(whole.begin() + at, whole.begin() + at + k);
+        EXPECT_EQ(std::vector<std::uint32_t>(one.begin(), one.begin() + k), slices[i]) << "position " << i;
+        at += k;
+    }
+    EXPECT_EQ(at, n);
+    const std::uint32_t region[] = {1, 2, 4};
+    std::vector<std::uint32_t> out(3 * kFanIndicesPerTet);
+    const std::uint32_t k = write_silhouette_indices_at(c.order, region, words.data(), c.tets, c.V, out.data());
+    std::vector<std::uint32_t> want;
+    for (std::uint32_t i : region) want.insert(want.end(), slices[i].begin(), slices[i].end());
+    EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + k), want);
+}
+
 TEST(FanIndexStream, EmptyOrderWritesNothing) {
     const std::vector<Tet> tets = {{0, 1, 2, 3}};
     const std::uint32_t w = 1;

@@ -197,6 +197,44 @@ TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
     }
 }
 
+// The silhouette draw region by region of the screen (pt/ScreenRegions)
+// gives the image of one draw bit for bit: every pixel blends the same
+// fragments in the same order. 300 x 260 is 3 x 3 regions, the last ones
+// cut, and tets cross their borders; with a near plane through the mesh's
+// corner, class-5 tets (listed in every region) too. A region that dropped
+// a tet near its border (a negative margin) fails here.
+TEST_F(VkTest, ScreenRegionsDrawTheImageOfOneDraw) {
+    const TetMesh mesh = blob_grid();
+    for (const bool near_plane : {false, true}) {
+        for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+            Scene s = basic_scene(300, 260, Colouring::Preintegrated);
+            s.camera.projection = projection;
+            s.tf.points = {{0.0, {0.1, 0.3, 1.0}, 0.5}, {0.6, {1.0, 0.8, 0.2}, 3.0}, {1.0, {1.0, 0.1, 0.1}, 6.0}};
+            if (near_plane) {
+                // The near plane just past the mesh's corner (-1, -1, -1),
+                // 0.87 from the eye: the corner cell's tets are class 5.
+                s.camera.eye = glm::dvec3(-1.5, -1.5, -1.5);
+                s.camera.target = glm::dvec3(0.0);
+                s.camera.near_plane = 0.9;
+            }
+            const std::string what = std::string(near_plane ? "near plane, " : "") +
+                                     (projection == Projection::Perspective ? "perspective" : "ortho");
+            ASSERT_TRUE(s.render.screen_regions) << "the default";
+            auto regions = render_scene_once(*device, mesh, s);
+            ASSERT_TRUE(regions.ok()) << regions.error().message;
+            s.render.screen_regions = false;
+            auto whole = render_scene_once(*device, mesh, s);
+            ASSERT_TRUE(whole.ok()) << whole.error().message;
+            EXPECT_GT(regions->stats.region_draws, 1u) << what;
+            EXPECT_EQ(whole->stats.region_draws, 0u) << what;
+            if (near_plane) {
+                EXPECT_GT(regions->stats.per_class[5], 0u) << what;
+            }
+            EXPECT_EQ(max_abs_diff(regions->pixels, whole->pixels), 0.0) << what;
+        }
+    }
+}
+
 // The silhouette draw is the default; the pulled one builds neither the index
 // stream nor the thick vertices, the indexed draw no order buffer, the
 // silhouette its draw records and no thick vertex, neither a static fan

@@ -75,6 +75,20 @@ TEST(Scene, SetOverridesAnyValue) {
     EXPECT_EQ(s->camera.projection, Projection::Orthographic);
 }
 
+// render.screen_regions: on by default, off with --set, and only a boolean
+// (a reader that ignored the key would leave it on).
+TEST(Scene, ScreenRegionsAreABooleanOnByDefault) {
+    auto on = parse(kMinimalScene);
+    ASSERT_TRUE(on.ok()) << on.error().message;
+    EXPECT_TRUE(on->render.screen_regions);
+    auto off = parse(kMinimalScene, {"render.screen_regions=false"});
+    ASSERT_TRUE(off.ok()) << off.error().message;
+    EXPECT_FALSE(off->render.screen_regions);
+    auto bad = parse(kMinimalScene, {"render.screen_regions=4"});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("$.render.screen_regions"), std::string::npos) << bad.error().message;
+}
+
 TEST(Scene, SetOfAnUnknownKeyIsAnError) {
     auto s = parse(kMinimalScene, {"image.widht=64"});
     ASSERT_FALSE(s.ok());
