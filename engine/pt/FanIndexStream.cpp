@@ -88,6 +88,15 @@ void silhouette_of(std::uint32_t word, std::uint32_t a, std::uint32_t b, std::ui
 }
 }  // namespace
 
+std::uint32_t silhouette_index_count(std::uint32_t word) {
+    const std::uint32_t cls = word & shared::PT_CLASS_MASK;
+    if (cls == 5) return 6;
+    if (cls < 1 || cls > 4) return 0;
+    const bool sliver = (word & shared::PT_SLIVER_FAN) && cls <= 3;
+    constexpr std::uint32_t fan[4] = {3, 4, 2, 1}, outline[4] = {1, 2, 1, 1};  // triangles
+    return 3 * (sliver ? fan[cls - 1] : outline[cls - 1]);
+}
+
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out) {
     return write_indices(order, {}, case_words, tets, vertex_count, out, true, false,

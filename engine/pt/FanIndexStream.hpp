@@ -68,6 +68,11 @@ std::uint32_t write_fan_indices(std::span<const std::uint32_t> order, const std:
 // silhouette_index_capacity entries.
 std::uint32_t write_silhouette_indices(std::span<const std::uint32_t> order, const std::uint32_t* case_words,
                                        std::span<const Tet> tets, std::uint32_t vertex_count, std::uint32_t* out);
+// How many indices the silhouette draw writes for a tet of case word
+// `word` (write_silhouette_indices): 3 a triangle, 6 for a near-plane tet,
+// a sliver fan's full fan; 0 for a tet never drawn.
+std::uint32_t silhouette_index_count(std::uint32_t word);
+
 // The silhouette draw's triangles of the tets at `positions` (ascending
 // indices into `order`, one screen region's: pt/ScreenRegions), with the
 // same draw-position ids as above; `position_words[i]` is the case word of

@@ -33,15 +33,8 @@ sh::vec4 ScreenRegions::frame_scale() const {
 
 sh::vec4 ScreenRegions::frame_last() const { return {float(columns_ - 1), float(rows_ - 1), 0.0f, 0.0f}; }
 
-std::uint64_t ScreenRegions::listed() const {
-    std::uint64_t n = 0;
-    for (const auto& l : lists_) n += l.size();
-    return n;
-}
-
 void ScreenRegions::bin(std::span<const std::uint32_t> order, const std::uint32_t* case_words) {
     for (auto& l : lists_) l.clear();
-    listed_slivers_ = 0;
     words_.resize(order.size());
     constexpr std::uint32_t mask = (1u << sh::PT_REGION_BITS) - 1u;
     for (std::uint32_t i = 0; i < order.size(); ++i) {
@@ -65,7 +58,6 @@ void ScreenRegions::bin(std::span<const std::uint32_t> order, const std::uint32_
         }
         for (std::uint32_t y = y0; y <= y1; ++y)
             for (std::uint32_t x = x0; x <= x1; ++x) lists_[std::size_t(y) * columns_ + x].push_back(i);
-        if (w & sh::PT_SLIVER_FAN) listed_slivers_ += std::uint64_t(x1 - x0 + 1) * (y1 - y0 + 1);
     }
 }
 

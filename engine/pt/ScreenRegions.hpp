@@ -61,15 +61,10 @@ public:
     // The case word of each position's tet, case_words[order[i]], as bin
     // read it (FanIndexStream's write_silhouette_indices_at reads these).
     const std::uint32_t* position_words() const { return words_.data(); }
-    // Positions listed in all regions together (>= order.size()), and those
-    // of them whose tet has PT_SLIVER_FAN (its full fan in the index stream).
-    std::uint64_t listed() const;
-    std::uint64_t listed_sliver_fans() const { return listed_slivers_; }
 
 private:
     std::uint32_t width_, height_, size_, columns_, rows_;
     std::vector<std::vector<std::uint32_t>> lists_;
-    std::uint64_t listed_slivers_ = 0;
     std::vector<std::uint32_t> words_;
 };
 

@@ -232,24 +232,28 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
 // draw over the whole screen writes each tet once instead.
 Result<std::uint32_t> SortStage::write_region_indices(const PassContext& ctx, FanDrawList& list) {
     regions_->bin(order_host_, case_host_.data());
-    // Room for every listed tet, a sliver fan's listings at its full fan;
-    // at most twice the room of one draw (reserve_indices' bound).
+    // Each region's exact share of the stream; at most twice the room of
+    // one draw (reserve_indices' bound).
+    const std::uint32_t* words = regions_->position_words();
+    const std::uint32_t n_regions = regions_->count();
+    std::vector<std::uint64_t> first(n_regions + 1, 0);
+    for (std::uint32_t r = 0; r < n_regions; ++r) {
+        std::uint64_t n = 0;
+        for (std::uint32_t i : regions_->positions(r)) n += silhouette_index_count(words[i]);
+        first[r + 1] = first[r] + n;
+    }
     const std::uint64_t whole = silhouette_index_capacity(order_host_.size(), slivers_);
-    const std::uint64_t split_room = silhouette_index_capacity(regions_->listed(), regions_->listed_sliver_fans());
-    const bool split = split_room <= 2 * whole;
-    PTVK_CHECK_OK(reserve_indices(ctx, split ? split_room : whole));
+    const bool split = first[n_regions] <= 2 * whole;
+    PTVK_CHECK_OK(reserve_indices(ctx, split ? first[n_regions] : whole));
     auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
     if (!split) return write_silhouette_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
-    std::uint32_t written = 0;
-    for (std::uint32_t r = 0; r < regions_->count(); ++r) {
-        const auto& at = regions_->positions(r);
-        if (at.empty()) continue;
-        const std::uint32_t n =
-            write_silhouette_indices_at(order_host_, at, regions_->position_words(), tets_, ctx.vertex_count, out + written);
-        if (n > 0) list.regions.push_back({written, n, regions_->rect(r)});
-        written += n;
+    for (std::uint32_t r = 0; r < n_regions; ++r) {
+        if (first[r + 1] == first[r]) continue;
+        write_silhouette_indices_at(order_host_, regions_->positions(r), words, tets_, ctx.vertex_count, out + first[r]);
+        list.regions.push_back({static_cast<std::uint32_t>(first[r]), static_cast<std::uint32_t>(first[r + 1] - first[r]),
+                                regions_->rect(r)});
     }
-    return written;
+    return static_cast<std::uint32_t>(first[n_regions]);
 }
 
 // The silhouette draw's index stream (made with room for 1/64 of the tets

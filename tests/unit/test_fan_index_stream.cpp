@@ -136,6 +136,7 @@ TEST(FanIndexStream, ARegionWritesItsPositionsTrianglesOfTheWholeStream) {
         const std::uint32_t k = write_silhouette_indices_at(c.order, positions, words.data(), c.tets, c.V, one.data());
         slices[i].assign(whole.begin() + at, whole.begin() + at + k);
         EXPECT_EQ(std::vector<std::uint32_t>(one.begin(), one.begin() + k), slices[i]) << "position " << i;
+        EXPECT_EQ(silhouette_index_count(words[i]), k) << "the count the regions are laid out by, position " << i;
         at += k;
     }
     EXPECT_EQ(at, n);

@@ -71,12 +71,10 @@ TEST(ScreenRegions, BinListsEachTetInEveryRegionOfItsRange) {
     const std::vector<std::vector<std::uint32_t>> want = {
         {2, 3, 4}, {1, 3, 4}, {1, 3, 4}, {3, 4}, {1, 3, 4}, {1, 3, 4}, {3, 4}, {3, 4}, {0, 3, 4}};
     for (std::uint32_t i = 0; i < r.count(); ++i) EXPECT_EQ(r.positions(i), want[i]) << "region " << i;
-    EXPECT_EQ(r.listed(), 1u + 4u + 9u + 9u + 1u);
-    EXPECT_EQ(r.listed_sliver_fans(), 4u);
     for (std::uint32_t i = 0; i < order.size(); ++i)
         EXPECT_EQ(r.position_words()[i], words[order[i]]) << "the word of position " << i;
     r.bin({}, words.data());
-    EXPECT_EQ(r.listed(), 0u) << "a new frame starts from empty lists";
+    for (std::uint32_t i = 0; i < r.count(); ++i) EXPECT_TRUE(r.positions(i).empty()) << "a new frame starts empty";
 }
 
 // The frame constants the classification computes a range from: region =
