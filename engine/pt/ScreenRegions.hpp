@@ -45,7 +45,6 @@ public:
     // make more than kRegionsPerSideMost a side, in whole tiles.
     static std::uint32_t region_pixels(std::uint32_t width, std::uint32_t height);
     ScreenRegions(std::uint32_t width, std::uint32_t height);
-    std::uint32_t size() const { return size_; }
     std::uint32_t columns() const { return columns_; }
     std::uint32_t rows() const { return rows_; }
     std::uint32_t count() const { return columns_ * rows_; }

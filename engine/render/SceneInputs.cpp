@@ -57,6 +57,10 @@ Result<SceneInputs> SceneInputs::create(const PassContext& ctx, const TetMesh& m
     in.scalar_lo_ = domain[0];
     in.scalar_hi_ = domain[1];
     in.local_bounds_ = {mesh.bounds().min - ctx.origin, mesh.bounds().max - ctx.origin};
+    // The silhouette's screen regions depend on the image size alone.
+    const ScreenRegions regions(ctx.scene->image.width, ctx.scene->image.height);
+    in.region_scale_ = regions.frame_scale();
+    in.region_last_ = regions.frame_last();
     vk::Device& dev = ctx.dev();
     std::vector<float> v = device_vertices(mesh, ctx.origin, in.scalar_lo_, in.scalar_hi_, ctx.mutant.raw_scalars);
     if (v.empty()) v.resize(4);  // a texel view holds one record at least
@@ -254,9 +258,8 @@ sh::PtFrame SceneInputs::frame_constants(const PassContext& ctx, const CameraSta
     f.clip_planes = {float(cam.near_plane), float(cam.far_plane), 0.0f, 0.0f};
     f.pixel_ray = {float(2.0 / scene.image.width), float(2.0 / scene.image.height), 0.0f, 0.0f};
     f.subpixel_steps = 1u << std::min(ctx.dev().limits().subPixelPrecisionBits, 16u);
-    const ScreenRegions regions(scene.image.width, scene.image.height);
-    f.region_scale = regions.frame_scale();
-    f.region_last = regions.frame_last();
+    f.region_scale = region_scale_;
+    f.region_last = region_last_;
     if (!cam.ortho)
         f.ray_offset = {float(cam.proj[2][0]), float(cam.proj[2][1]), float(1.0 / cam.proj[0][0]),
                         float(1.0 / cam.proj[1][1])};

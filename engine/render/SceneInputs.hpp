@@ -91,6 +91,7 @@ private:
     SegmentDepthBounds segment_bounds_;
     double scalar_lo_ = 0.0, scalar_hi_ = 1.0;
     Bounds local_bounds_;
+    shared::vec4 region_scale_{}, region_last_{};  // PtFrame's, for the image size (pt/ScreenRegions)
 };
 
 }  // namespace ptvk
