@@ -9,7 +9,7 @@ namespace sh = shared;
 std::uint32_t ScreenRegions::region_pixels(std::uint32_t width, std::uint32_t height) {
     const std::uint32_t side = std::max({width, height, 1u});
     const std::uint32_t tiles = (side + 64 * kRegionsPerSideMost - 1) / (64 * kRegionsPerSideMost);
-    return 64 * std::max(2u, tiles);
+    return 64 * std::max(1u, tiles);
 }
 
 ScreenRegions::ScreenRegions(std::uint32_t width, std::uint32_t height)

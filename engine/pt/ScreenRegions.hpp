@@ -39,10 +39,12 @@ struct ScreenRect {
 
 class ScreenRegions {
 public:
-    // The region size for a width x height target: two by two of llvmpipe's
-    // 64-pixel tiles (the draws stay few, and a tet straddles a border
-    // rarely: W1 lists about 10% of its tets twice), larger where that would
-    // make more than kRegionsPerSideMost a side, in whole tiles.
+    // The region size for a width x height target: one of llvmpipe's
+    // 64-pixel tiles, so that each region draw's triangles bin to one tile
+    // and that tile's triangles lie next to each other (W1: the draw 577-625
+    // ms against 653-703 with two by two tiles, and 32-pixel regions, cut
+    // across the tiles, 653-697), larger where that would make more than
+    // kRegionsPerSideMost a side, in whole tiles.
     static std::uint32_t region_pixels(std::uint32_t width, std::uint32_t height);
     ScreenRegions(std::uint32_t width, std::uint32_t height);
     std::uint32_t columns() const { return columns_; }

@@ -199,7 +199,7 @@ TEST_F(VkTest, IndexedFansDrawNearPlaneTetsLikePulledOnes) {
 
 // The silhouette draw region by region of the screen (pt/ScreenRegions)
 // gives the image of one draw bit for bit: every pixel blends the same
-// fragments in the same order. 300 x 260 is 3 x 3 regions, the last ones
+// fragments in the same order. 300 x 260 is 5 x 5 regions, the last ones
 // cut, and tets cross their borders; with a near plane through the mesh's
 // corner, class-5 tets (listed in every region) too. A region that dropped
 // a tet near its border (a negative margin) fails here.

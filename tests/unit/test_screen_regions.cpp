@@ -20,11 +20,13 @@ std::uint32_t in_regions(std::uint32_t x0, std::uint32_t x1, std::uint32_t y0, s
     return 1u | (sliver ? sh::PT_SLIVER_FAN : 0u) | r << sh::PT_REGION_SHIFT;
 }
 
-// Two by two of llvmpipe's 64-pixel tiles, larger (in whole tiles) where
-// a side would hold more regions than the case word's 4 bits name.
-TEST(ScreenRegions, AreTwoTilesWideAndAtMostSixteenASide) {
-    EXPECT_EQ(ScreenRegions::region_pixels(512, 512), 128u);
-    EXPECT_EQ(ScreenRegions::region_pixels(16, 16), 128u);
+// One of llvmpipe's 64-pixel tiles, larger (in whole tiles) where a side
+// would hold more regions than the case word's 4 bits name.
+TEST(ScreenRegions, AreOneTileWideAndAtMostSixteenASide) {
+    EXPECT_EQ(ScreenRegions::region_pixels(512, 512), 64u);
+    EXPECT_EQ(ScreenRegions::region_pixels(16, 16), 64u);
+    EXPECT_EQ(ScreenRegions::region_pixels(1024, 600), 64u);
+    EXPECT_EQ(ScreenRegions::region_pixels(1025, 600), 128u);
     EXPECT_EQ(ScreenRegions::region_pixels(2048, 600), 128u);
     EXPECT_EQ(ScreenRegions::region_pixels(2049, 600), 192u);
     EXPECT_EQ(ScreenRegions::region_pixels(3840, 2160), 256u);
@@ -38,19 +40,19 @@ TEST(ScreenRegions, AreTwoTilesWideAndAtMostSixteenASide) {
 // The rectangles tile the target exactly: the last column and row are cut
 // to the target's edge.
 TEST(ScreenRegions, RectanglesTileTheTarget) {
-    const ScreenRegions r(300, 260);
+    const ScreenRegions r(150, 130);
     ASSERT_EQ(r.columns(), 3u);
     ASSERT_EQ(r.rows(), 3u);
-    std::vector<int> covered(300 * 260, 0);
+    std::vector<int> covered(150 * 130, 0);
     for (std::uint32_t i = 0; i < r.count(); ++i) {
         const ScreenRect q = r.rect(i);
         for (std::uint32_t y = 0; y < q.height; ++y)
-            for (std::uint32_t x = 0; x < q.width; ++x) ++covered[(q.y + y) * 300 + q.x + x];
+            for (std::uint32_t x = 0; x < q.width; ++x) ++covered[(q.y + y) * 150 + q.x + x];
     }
     for (int c : covered) ASSERT_EQ(c, 1);
-    EXPECT_EQ(r.rect(8).x, 256);
-    EXPECT_EQ(r.rect(8).width, 44u);
-    EXPECT_EQ(r.rect(8).height, 4u);
+    EXPECT_EQ(r.rect(8).x, 128);
+    EXPECT_EQ(r.rect(8).width, 22u);
+    EXPECT_EQ(r.rect(8).height, 2u);
 }
 
 // Each position is listed, in ascending order, in every region of its
@@ -58,7 +60,7 @@ TEST(ScreenRegions, RectanglesTileTheTarget) {
 // backwards (never written by the classification) in all, so no tet is
 // ever dropped; a field past the last region is clamped.
 TEST(ScreenRegions, BinListsEachTetInEveryRegionOfItsRange) {
-    ScreenRegions r(300, 260);  // 3 x 3
+    ScreenRegions r(150, 130);  // 3 x 3
     const std::vector<std::uint32_t> words = {
         in_regions(0, 0, 0, 0),        // tet 0: region 0
         in_regions(1, 2, 0, 1, true),  // tet 1: regions 1, 2, 4, 5 (a sliver fan)
@@ -80,12 +82,12 @@ TEST(ScreenRegions, BinListsEachTetInEveryRegionOfItsRange) {
 // The frame constants the classification computes a range from: region =
 // (ndc + 1) * scale, the margin in regions, the last column and row.
 TEST(ScreenRegions, FrameConstantsMapNdcToRegions) {
-    const ScreenRegions r(300, 260);
+    const ScreenRegions r(150, 130);
     const sh::vec4 s = r.frame_scale(), last = r.frame_last();
-    EXPECT_FLOAT_EQ(s.x, 300.0f / 256.0f);
-    EXPECT_FLOAT_EQ(s.y, 260.0f / 256.0f);
-    EXPECT_FLOAT_EQ(s.z, kRegionMarginPixels / 128.0f);
-    EXPECT_FLOAT_EQ((1.0f + 1.0f) * s.x, 300.0f / 128.0f) << "NDC +1 is the right edge";
+    EXPECT_FLOAT_EQ(s.x, 150.0f / 128.0f);
+    EXPECT_FLOAT_EQ(s.y, 130.0f / 128.0f);
+    EXPECT_FLOAT_EQ(s.z, kRegionMarginPixels / 64.0f);
+    EXPECT_FLOAT_EQ((1.0f + 1.0f) * s.x, 150.0f / 64.0f) << "NDC +1 is the right edge";
     EXPECT_FLOAT_EQ(last.x, 2.0f);
     EXPECT_FLOAT_EQ(last.y, 2.0f);
 }
