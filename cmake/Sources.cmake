@@ -195,6 +195,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_loader_vtkxml_structured.cpp
     tests/unit/test_loader_vtu.cpp
     tests/unit/test_loader_vtu_polyhedra.cpp
+    tests/unit/test_mapped_readback.cpp
     tests/unit/test_metrics.cpp
     tests/unit/test_optical_model.cpp
     tests/unit/test_psi_table.cpp

@@ -35,18 +35,20 @@ Result<ClassifyPass> ClassifyPass::create(const PassContext& ctx) {
     // The colour attachments; the pulled draw reads geom as a storage image,
     // the sorts copy the keys out, the indexed draw reads the thick vertex.
     const VkImageUsageFlags attachment = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    const auto image = [&](vk::Image& out, VkFormat format, VkImageUsageFlags usage) -> Result<void> {
-        PTVK_TRY(out, vk::Image::create(dev, {VK_IMAGE_TYPE_2D, format, c.grid_w_, c.grid_h_, usage}, "classify"));
+    const auto image = [&](vk::Image& out, VkFormat format, VkImageUsageFlags usage, bool host = false) -> Result<void> {
+        PTVK_TRY(out,
+                 vk::Image::create(dev, {VK_IMAGE_TYPE_2D, format, c.grid_w_, c.grid_h_, usage, host}, "classify"));
         return success();
     };
     PTVK_CHECK_OK(image(c.geom_, VK_FORMAT_R32G32B32A32_SFLOAT, attachment | VK_IMAGE_USAGE_STORAGE_BIT));
-    PTVK_CHECK_OK(image(c.key_, VK_FORMAT_R32_SFLOAT, attachment));
+    // The CPU sort reads the keys and case words in place where it can.
+    PTVK_CHECK_OK(image(c.key_, VK_FORMAT_R32_SFLOAT, attachment, ctx.mapped_readback));
     if (c.thick_) {
         const VkImageUsageFlags thick = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
         PTVK_CHECK_OK(image(c.thick_clip_, VK_FORMAT_R32G32B32A32_SFLOAT, thick));
         PTVK_CHECK_OK(image(c.thick_ray_, VK_FORMAT_R32G32B32A32_SFLOAT, thick));
     }
-    if (c.case_words_) PTVK_CHECK_OK(image(c.case_image_, VK_FORMAT_R32_UINT, attachment));
+    if (c.case_words_) PTVK_CHECK_OK(image(c.case_image_, VK_FORMAT_R32_UINT, attachment, ctx.mapped_readback));
     // The images live in GENERAL: written as colour attachments, read as
     // storage images and by copies.
     PTVK_TRY(double ms, ctx.pool->run_once([&](VkCommandBuffer cmd) {

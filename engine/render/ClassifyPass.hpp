@@ -43,6 +43,10 @@ public:
     void record_done(VkCommandBuffer cmd) const;
     VkImage key_image() const { return key_.handle(); }
     VkImage case_image() const { return case_image_.handle(); }
+    // The key and case-word images, host-mapped with PassContext::
+    // mapped_readback (the CPU sort reads them in place).
+    const vk::Image& key_host() const { return key_; }
+    const vk::Image& case_host() const { return case_image_; }
     const vk::Buffer& counters() const { return counters_; }
     std::uint32_t grid_w() const { return grid_w_; }
     std::uint32_t grid_h() const { return grid_h_; }

@@ -32,6 +32,10 @@ struct PassContext {
     // always pulls. The indexed and silhouette draws read a CPU index stream.
     DrawPath draw = DrawPath::Pull;
     bool indexed() const { return draw != DrawPath::Pull; }
+    // The CPU sort reads the classification's key and case-word images in
+    // place (render.mapped_readback where the device allows it): they are
+    // linear and host-mapped, and nothing is copied (SortStage).
+    bool mapped_readback = false;
 
     bool uses(RenderResource r) const { return graph.uses(r); }
     vk::Device& dev() const { return *device; }

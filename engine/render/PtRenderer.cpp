@@ -119,8 +119,11 @@ Result<void> PtRenderer::Impl::check_limits(const TetMesh& mesh) {
 // The pass graph of this scene: what the passes declare is all that exists.
 void PtRenderer::Impl::declare(bool opaque_context) {
     const bool gpu_sort = scene.render.sort == kGpuRadixSpec;
+    ctx.mapped_readback = !gpu_sort && scene.render.mapped_readback &&
+                          vk::linear_attachments_mappable(ctx.dev(), VK_FORMAT_R32_SFLOAT, ctx.grid_w, ctx.grid_h) &&
+                          vk::linear_attachments_mappable(ctx.dev(), VK_FORMAT_R32_UINT, ctx.grid_w, ctx.grid_h);
     ctx.graph.add(ClassifyPass::declare(ctx.draw));
-    SortStage::declare(ctx.graph, gpu_sort, ctx.draw);
+    SortStage::declare(ctx.graph, gpu_sort, ctx.draw, ctx.mapped_readback);
     if (ctx.draw == DrawPath::Silhouette) ctx.graph.add(DrawRecordPass::declare());
     // Opaque context geometry first: the fans blend over it and are cut by
     // its depth per fragment.

@@ -52,6 +52,9 @@ struct FrameStats {
     std::uint32_t region_draws = 0;
     std::string sorter;
     std::string draw_path;  // "indexed", "silhouette" or "pull" (render.draw; gpu-radix always pulls)
+    // How the sort got the keys: "mapped" (read in place), "copied" (into
+    // readback buffers) or "device" (the device sort; render.mapped_readback).
+    std::string key_readback;
     std::string draw_variant;  // the fan pipeline the frame drew with (FanPass::variant_name)
 };
 

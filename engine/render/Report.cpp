@@ -20,6 +20,7 @@ nlohmann::json frame_json(const FrameStats& st, std::uint64_t tets) {
             {"region_draws", st.region_draws},
             {"sorter", st.sorter},
             {"draw_path", st.draw_path},
+            {"key_readback", st.key_readback},
             {"draw_variant", st.draw_variant},
             {"ms",
              {{"classify_gpu", st.classify_ms},

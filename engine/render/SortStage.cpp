@@ -9,26 +9,29 @@
 #include "vk/Commands.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace ptvk {
 
 namespace sh = shared;
 using R = RenderResource;
 
-void SortStage::declare(PassGraph& graph, bool gpu_sort, DrawPath draw) {
+void SortStage::declare(PassGraph& graph, bool gpu_sort, DrawPath draw, bool mapped_readback) {
     // With the device sort the keys never leave the device: no readback,
     // no CPU sort.
     if (gpu_sort) {
         graph.add({"sort_gpu_radix", {R::Key}, {R::RadixBuffers, R::Order, R::DrawCommand}});
         return;
     }
-    graph.add({"readback_keys", {R::Key}, {R::KeyReadback}});
+    // Read in place, the keys need no copy and no readback buffer.
+    const R keys = mapped_readback ? R::Key : R::KeyReadback;
+    if (!mapped_readback) graph.add({"readback_keys", {R::Key}, {R::KeyReadback}});
     if (draw == DrawPath::Silhouette)
-        graph.add({"sort_cpu", {R::KeyReadback, R::CaseWords}, {R::IndexStream, R::Order}});
+        graph.add({"sort_cpu", {keys, R::CaseWords}, {R::IndexStream, R::Order}});
     else if (draw == DrawPath::Indexed)
-        graph.add({"sort_cpu", {R::KeyReadback, R::CaseWords}, {R::IndexStream}});
+        graph.add({"sort_cpu", {keys, R::CaseWords}, {R::IndexStream}});
     else
-        graph.add({"sort_cpu", {R::KeyReadback}, {R::Order, R::DrawCommand}});
+        graph.add({"sort_cpu", {keys}, {R::Order, R::DrawCommand}});
 }
 
 SortStage::~SortStage() = default;
@@ -56,20 +59,23 @@ Result<std::unique_ptr<SortStage>> SortStage::create(const PassContext& ctx, std
         return s;
     }
     PTVK_TRY(s->sorter_, make_sorter(ctx.scene->render.sort));
-    PTVK_TRY(s->key_readback_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                  vk::MemoryUse::Readback, "sort"));
-    s->keys_host_.resize(n);
+    s->mapped_ = ctx.mapped_readback;
+    if (!s->mapped_) {
+        PTVK_TRY(s->key_readback_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                      vk::MemoryUse::Readback, "sort"));
+    }
     s->order_host_.reserve(n);
     if (s->indexed_) {
-        PTVK_TRY(s->case_words_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                    vk::MemoryUse::Readback, "sort"));
+        if (!s->mapped_) {
+            PTVK_TRY(s->case_words_, vk::Buffer::create(dev, texels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                        vk::MemoryUse::Readback, "sort"));
+        }
         // The silhouette's with room for 1/64 of the tets as sliver fans
         // (W1 has 0.06%); reserve_indices grows it past that.
         const std::uint64_t indices = s->silhouette_ ? silhouette_index_capacity(n, n / 64)
                                                      : std::uint64_t(n) * kFanIndicesPerTet;
         PTVK_TRY(s->index_stream_, vk::Buffer::create(dev, VkDeviceSize(indices) * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                                       vk::MemoryUse::Upload, "draw"));
-        s->case_host_.resize(n);
         if (ctx.uses(R::Order)) {
             PTVK_TRY(s->order_, vk::Buffer::create(dev, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                                    vk::MemoryUse::Upload, "sort"));
@@ -100,7 +106,9 @@ void SortStage::write_descriptors(const PassContext& ctx, vk::DescriptorSet& set
 
 void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify, std::uint32_t count) const {
     const std::uint32_t rows = classify.rows_for(count);
-    if (rows == 0) return;
+    // Read in place: the classification's host-read barrier is all
+    // (ClassifyPass::record_done).
+    if (rows == 0 || mapped_) return;
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {classify.grid_w(), rows, 1};
@@ -142,6 +150,24 @@ Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& c
     return list;
 }
 
+// The first `count` texels of a host-mapped classification image: in
+// place when its rows are packed (grid_w texels a row, as lavapipe lays
+// them), else gathered row by row into `scratch`.
+template <class T>
+const T* SortStage::mapped_texels(const vk::Image& image, std::uint32_t count, std::vector<T>& scratch) {
+    image.invalidate();
+    const auto* base = static_cast<const char*>(image.mapped());
+    const std::size_t row = std::size_t(image.width()) * sizeof(T);
+    if (image.row_pitch() == row) return reinterpret_cast<const T*>(base);
+    scratch.resize(count);
+    for (std::uint32_t done = 0, y = 0; done < count; ++y) {
+        const std::uint32_t n = std::min(image.width(), count - done);
+        std::memcpy(scratch.data() + done, base + y * image.row_pitch(), std::size_t(n) * sizeof(T));
+        done += n;
+    }
+    return scratch.data();
+}
+
 // Keys -> order -> draw commands on the device, with nothing read back but
 // the counters. Its own submission so the CPU clock times it (lavapipe's
 // timestamps miss compute).
@@ -155,6 +181,7 @@ Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const Class
     classify.counters().read(st.per_class.data(), sizeof(st.per_class));
     st.visible = gpu_sorter_->visible_count();
     st.sorter = std::string(gpu_sorter_->name());
+    st.key_readback = "device";
     // Every chunk the sort wrote: those past the visible tets have zero
     // indices.
     FanDrawList list;
@@ -168,16 +195,32 @@ Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const Class
 Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                           FrameStats& st) {
     auto t0 = Clock::now();
-    key_readback_.read(keys_host_.data(), VkDeviceSize(count) * 4);
+    // The first `count` texels of the keys (and case words): in place, or
+    // copied out of the readback buffers.
+    const float* keys = nullptr;
+    frame_words_ = nullptr;
+    if (mapped_) {
+        keys = mapped_texels(classify.key_host(), count, keys_host_);
+        if (indexed_) frame_words_ = mapped_texels(classify.case_host(), count, case_host_);
+    } else {
+        keys_host_.resize(count);
+        key_readback_.read(keys_host_.data(), VkDeviceSize(count) * 4);
+        keys = keys_host_.data();
+        if (indexed_) {
+            case_host_.resize(count);
+            case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);
+            frame_words_ = case_host_.data();
+        }
+    }
+    st.key_readback = mapped_ ? "mapped" : "copied";
     if (indexed_) {
         // The indexed classification counts nothing on the device: its case
         // words (class bits, or the slot of a tet left out) are read here.
-        case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);  // the first `count` texels
         st.per_class = {};
         std::uint32_t slivers = 0;
         for (std::uint32_t i = 0; i < count; ++i) {
-            ++st.per_class[case_host_[i] & sh::PT_CLASS_MASK];
-            slivers += (case_host_[i] & sh::PT_SLIVER_FAN) != 0;
+            ++st.per_class[frame_words_[i] & sh::PT_CLASS_MASK];
+            slivers += (frame_words_[i] & sh::PT_SLIVER_FAN) != 0;
         }
         if (silhouette_) st.sliver_fans = slivers_ = slivers;
     } else {
@@ -185,7 +228,7 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     }
     st.readback_ms = ms_since(t0);
     t0 = Clock::now();
-    PTVK_CHECK_OK(sorter_->sort(std::span<const float>(keys_host_).first(count), order_host_));
+    PTVK_CHECK_OK(sorter_->sort(std::span<const float>(keys, count), order_host_));
     // Stress-suite mutants: one bucket (the visible tets in index order), or
     // the order reversed.
     if (ctx.mutant.one_bucket_sort) std::sort(order_host_.begin(), order_host_.end());
@@ -206,10 +249,10 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
             st.region_draws = static_cast<std::uint32_t>(list.regions.size());
         } else if (silhouette_) {
             PTVK_CHECK_OK(reserve_indices(ctx, silhouette_index_capacity(order_host_.size(), slivers_)));
-            list.index_count = write_silhouette_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count,
+            list.index_count = write_silhouette_indices(order_host_, frame_words_, tets_, ctx.vertex_count,
                                                         static_cast<std::uint32_t*>(index_stream_.mapped()));
         } else {
-            list.index_count = write_fan_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count,
+            list.index_count = write_fan_indices(order_host_, frame_words_, tets_, ctx.vertex_count,
                                                  static_cast<std::uint32_t*>(index_stream_.mapped()));
         }
         list.index_stream = index_stream_;
@@ -231,7 +274,7 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
 // a small screen, or many near-plane tets, which every region lists), one
 // draw over the whole screen writes each tet once instead.
 Result<std::uint32_t> SortStage::write_region_indices(const PassContext& ctx, FanDrawList& list) {
-    regions_->bin(order_host_, case_host_.data());
+    regions_->bin(order_host_, frame_words_);
     // Each region's exact share of the stream; at most twice the room of
     // one draw (reserve_indices' bound).
     const std::uint32_t* words = regions_->position_words();
@@ -246,7 +289,7 @@ Result<std::uint32_t> SortStage::write_region_indices(const PassContext& ctx, Fa
     const bool split = first[n_regions] <= 2 * whole;
     PTVK_CHECK_OK(reserve_indices(ctx, split ? first[n_regions] : whole));
     auto* out = static_cast<std::uint32_t*>(index_stream_.mapped());
-    if (!split) return write_silhouette_indices(order_host_, case_host_.data(), tets_, ctx.vertex_count, out);
+    if (!split) return write_silhouette_indices(order_host_, frame_words_, tets_, ctx.vertex_count, out);
     for (std::uint32_t r = 0; r < n_regions; ++r) {
         if (first[r + 1] == first[r]) continue;
         write_silhouette_indices_at(order_host_, regions_->positions(r), words, tets_, ctx.vertex_count, out + first[r]);

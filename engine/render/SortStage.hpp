@@ -3,7 +3,9 @@
 //
 // Three forms, one per scene:
 //   * CPU sorter, pulled draw: the keys are copied to host memory
-//     (readback_keys), sorted (pt/Sorter), and the order plus one indirect
+//     (readback_keys) or, where the device's memory is the host's, read in
+//     place from the classification's mapped image (PassContext::
+//     mapped_readback), sorted (pt/Sorter), and the order plus one indirect
 //     command per chunk of PT_FAN_CHUNK visible tets written to mapped
 //     buffers;
 //   * CPU sorter, indexed draw: the case words come back with the keys, and
@@ -24,6 +26,7 @@
 #include "render/PassContext.hpp"
 #include "render/PtRenderer.hpp"
 #include "vk/Buffer.hpp"
+#include "vk/Image.hpp"
 #include "vk/Sync.hpp"
 
 #include <memory>
@@ -54,7 +57,9 @@ struct FanDrawList {
 
 class SortStage {
 public:
-    static void declare(PassGraph& graph, bool gpu_sort, DrawPath draw);
+    // mapped_readback: the CPU sort reads the classification's images in
+    // place (PassContext::mapped_readback), with no readback pass.
+    static void declare(PassGraph& graph, bool gpu_sort, DrawPath draw, bool mapped_readback);
     // `tets`: the tets as uploaded (the indexed draw names their vertices).
     static Result<std::unique_ptr<SortStage>> create(const PassContext& ctx, std::span<const Tet> tets);
     ~SortStage();
@@ -81,6 +86,8 @@ private:
                                    FrameStats& st);
     Result<std::uint32_t> write_region_indices(const PassContext& ctx, FanDrawList& list);
     std::uint32_t write_fan_commands(std::uint32_t visible);
+    template <class T>
+    static const T* mapped_texels(const vk::Image& image, std::uint32_t count, std::vector<T>& scratch);
     Result<void> reserve_indices(const PassContext& ctx, std::uint64_t indices);
 
     std::unique_ptr<Sorter> sorter_;
@@ -88,13 +95,15 @@ private:
     VkCommandBuffer cmd_sort_ = VK_NULL_HANDLE;
     vk::Fence fence_;
     bool indexed_ = false, silhouette_ = false;
+    bool mapped_ = false;  // the keys and case words read in place (PassContext::mapped_readback)
     vk::Buffer key_readback_, case_words_, index_stream_, order_, commands_;
     vk::BufferView order_view_;  // the silhouette draw's order as texels (after order_: destroyed first)
     std::span<const Tet> tets_;
     std::unique_ptr<ScreenRegions> regions_;  // the silhouette draw's
     std::uint32_t slivers_ = 0;               // this frame's sliver fans (silhouette)
-    std::vector<float> keys_host_;
-    std::vector<std::uint32_t> order_host_, case_host_;
+    std::vector<float> keys_host_;                // copied keys, or a mapped image's gathered rows
+    std::vector<std::uint32_t> order_host_, case_host_;  // case_host_ likewise for the case words
+    const std::uint32_t* frame_words_ = nullptr;  // this frame's case words by tet id (either of the above)
 };
 
 }  // namespace ptvk

@@ -114,6 +114,13 @@ struct RenderOptions {
     // same image, drawn faster on llvmpipe); false draws the whole screen
     // at once.
     bool screen_regions = true;
+    // A CPU sort reads the classification's keys and case words in place,
+    // from linear host-visible images, where the device's memory is the
+    // host's (lavapipe; vk::linear_attachments_mappable), instead of
+    // through copies into readback buffers; false always copies. The
+    // report's key_readback says which ran ("mapped", "copied", or
+    // "device" for the device sort).
+    bool mapped_readback = true;
     // Benchmarks: also build the raster-only baseline (the same triangles
     // with trivial shaders; PtRenderer::render_raster_baseline).
     bool raster_baseline = false;

@@ -338,6 +338,7 @@ Result<void> read_render(const json& j, const Ctx& ctx, RenderOptions& o) {
     PTVK_CHECK_OK(r.named("draw", o.draw));
     PTVK_CHECK_OK(r.boolean("cull_transparent", o.cull_transparent));
     PTVK_CHECK_OK(r.boolean("screen_regions", o.screen_regions));
+    PTVK_CHECK_OK(r.boolean("mapped_readback", o.mapped_readback));
     return r.finish();
 }
 

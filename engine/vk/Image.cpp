@@ -31,14 +31,28 @@ Result<Image> Image::create(Device& device, const ImageDesc& desc, const std::st
     info.mipLevels = 1;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.tiling = desc.host_mapped ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     PTVK_VK_TRY(vkCreateImage(device, &info, nullptr, &img.image_), "vkCreateImage");
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, img.image_, &req);
-    PTVK_TRY(img.memory_, device.memory().allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, purpose));
+    VkMemoryPropertyFlags got = 0;
+    PTVK_TRY(img.memory_, desc.host_mapped
+                              ? device.memory().allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                                                         VK_MEMORY_PROPERTY_HOST_CACHED_BIT, purpose, &got)
+                              : device.memory().allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, purpose));
     PTVK_VK_TRY(vkBindImageMemory(device, img.image_, img.memory_, 0), "vkBindImageMemory");
+    if (desc.host_mapped) {
+        void* p = nullptr;
+        PTVK_VK_TRY(vkMapMemory(device, img.memory_, 0, VK_WHOLE_SIZE, 0, &p), "vkMapMemory");
+        const VkImageSubresource sub{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0};
+        VkSubresourceLayout layout{};
+        vkGetImageSubresourceLayout(device, img.image_, &sub, &layout);
+        img.mapped_ = static_cast<const char*>(p) + layout.offset;
+        img.row_pitch_ = layout.rowPitch;
+        img.coherent_ = (got & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+    }
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = img.image_;
     vi.viewType = desc.type == VK_IMAGE_TYPE_1D ? VK_IMAGE_VIEW_TYPE_1D : VK_IMAGE_VIEW_TYPE_2D;
@@ -50,6 +64,23 @@ Result<Image> Image::create(Device& device, const ImageDesc& desc, const std::st
     return img;
 }
 
+void Image::invalidate() const {
+    if (coherent_ || !memory_) return;
+    VkMappedMemoryRange r{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    r.memory = memory_;
+    r.size = VK_WHOLE_SIZE;
+    PTVK_VK_CHECK(vkInvalidateMappedMemoryRanges(*device_, 1, &r));
+}
+
+bool linear_attachments_mappable(Device& device, VkFormat format, std::uint32_t width, std::uint32_t height) {
+    if (device.info().type != "cpu") return false;
+    VkImageFormatProperties props{};
+    const VkResult r = vkGetPhysicalDeviceImageFormatProperties(
+        device.physical(), format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_LINEAR, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0,
+        &props);
+    return r == VK_SUCCESS && width <= props.maxExtent.width && height <= props.maxExtent.height;
+}
+
 void Image::release() {
     if (!device_) return;
     if (view_) vkDestroyImageView(*device_, view_, nullptr);
@@ -58,13 +89,15 @@ void Image::release() {
     view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
+    mapped_ = nullptr;
 }
 
 Image::~Image() { release(); }
 
 Image::Image(Image&& o) noexcept
     : device_(o.device_), desc_(o.desc_), image_(std::exchange(o.image_, VK_NULL_HANDLE)),
-      view_(std::exchange(o.view_, VK_NULL_HANDLE)), memory_(std::exchange(o.memory_, VK_NULL_HANDLE)) {}
+      view_(std::exchange(o.view_, VK_NULL_HANDLE)), memory_(std::exchange(o.memory_, VK_NULL_HANDLE)),
+      mapped_(std::exchange(o.mapped_, nullptr)), row_pitch_(o.row_pitch_), coherent_(o.coherent_) {}
 
 Image& Image::operator=(Image&& o) noexcept {
     if (this != &o) {
@@ -74,6 +107,9 @@ Image& Image::operator=(Image&& o) noexcept {
         image_ = std::exchange(o.image_, VK_NULL_HANDLE);
         view_ = std::exchange(o.view_, VK_NULL_HANDLE);
         memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
+        mapped_ = std::exchange(o.mapped_, nullptr);
+        row_pitch_ = o.row_pitch_;
+        coherent_ = o.coherent_;
     }
     return *this;
 }

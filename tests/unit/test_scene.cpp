@@ -89,6 +89,19 @@ TEST(Scene, ScreenRegionsAreABooleanOnByDefault) {
     EXPECT_NE(bad.error().message.find("$.render.screen_regions"), std::string::npos) << bad.error().message;
 }
 
+// render.mapped_readback: on by default, off with --set, only a boolean.
+TEST(Scene, MappedReadbackIsABooleanOnByDefault) {
+    auto on = parse(kMinimalScene);
+    ASSERT_TRUE(on.ok()) << on.error().message;
+    EXPECT_TRUE(on->render.mapped_readback);
+    auto off = parse(kMinimalScene, {"render.mapped_readback=false"});
+    ASSERT_TRUE(off.ok()) << off.error().message;
+    EXPECT_FALSE(off->render.mapped_readback);
+    auto bad = parse(kMinimalScene, {"render.mapped_readback=\"yes\""});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("$.render.mapped_readback"), std::string::npos) << bad.error().message;
+}
+
 TEST(Scene, SetOfAnUnknownKeyIsAnError) {
     auto s = parse(kMinimalScene, {"image.widht=64"});
     ASSERT_FALSE(s.ok());
