@@ -369,11 +369,23 @@ void main() {
     // Partial pre-integration (Moreland & Angel 2004): colour and tau linear
     // along the segment, Psi(a, b) from the table indexed by gamma = x/(1+x).
     const vec4 tf = tf_lookup(sf);
-    const vec4 tb = tf_lookup(sb);
-    const float a = tf.a * l, b = tb.a * l;
-    vec2 w = segment_weights(a, b);  // (front, back) weights; alpha = their sum
-    const vec3 c = tf.rgb * w.x + tb.rgb * w.y;
-    out_color = vec4(max(c, vec3(0.0)), w.x + w.y);
+    if (CONSTANT_TF) {
+        // A homogeneous medium: colour C and tau constant along the
+        // segment, so the integral is exactly C (1 - e^(-tau l)) with alpha
+        // 1 - e^(-tau l) (the front and back weights split one colour). It
+        // skips the weights' series and closed form, which llvmpipe runs
+        // under a mask in every fragment (W1: 27-75 ms a frame faster over
+        // 5 paired rounds). one_minus_exp keeps alpha's digits at small
+        // depths; above 1e-2 its float rounding is ~6e-8 absolute.
+        const float alpha = one_minus_exp(tf.a * l);
+        out_color = vec4(max(tf.rgb, vec3(0.0)) * alpha, alpha);
+    } else {
+        const vec4 tb = tf_lookup(sb);
+        const float a = tf.a * l, b = tb.a * l;
+        vec2 w = segment_weights(a, b);  // (front, back) weights; alpha = their sum
+        const vec3 c = tf.rgb * w.x + tb.rgb * w.y;
+        out_color = vec4(max(c, vec3(0.0)), w.x + w.y);
+    }
 #else
     // The paper's average colouring: TF at the mean scalar, alpha from the
     // thickness (Section 3.3).
