@@ -75,31 +75,25 @@ TEST(Scene, SetOverridesAnyValue) {
     EXPECT_EQ(s->camera.projection, Projection::Orthographic);
 }
 
-// render.screen_regions: on by default, off with --set, and only a boolean
-// (a reader that ignored the key would leave it on).
-TEST(Scene, ScreenRegionsAreABooleanOnByDefault) {
-    auto on = parse(kMinimalScene);
-    ASSERT_TRUE(on.ok()) << on.error().message;
-    EXPECT_TRUE(on->render.screen_regions);
-    auto off = parse(kMinimalScene, {"render.screen_regions=false"});
-    ASSERT_TRUE(off.ok()) << off.error().message;
-    EXPECT_FALSE(off->render.screen_regions);
-    auto bad = parse(kMinimalScene, {"render.screen_regions=4"});
-    ASSERT_FALSE(bad.ok());
-    EXPECT_NE(bad.error().message.find("$.render.screen_regions"), std::string::npos) << bad.error().message;
-}
-
-// render.mapped_readback: on by default, off with --set, only a boolean.
-TEST(Scene, MappedReadbackIsABooleanOnByDefault) {
-    auto on = parse(kMinimalScene);
-    ASSERT_TRUE(on.ok()) << on.error().message;
-    EXPECT_TRUE(on->render.mapped_readback);
-    auto off = parse(kMinimalScene, {"render.mapped_readback=false"});
-    ASSERT_TRUE(off.ok()) << off.error().message;
-    EXPECT_FALSE(off->render.mapped_readback);
-    auto bad = parse(kMinimalScene, {"render.mapped_readback=\"yes\""});
-    ASSERT_FALSE(bad.ok());
-    EXPECT_NE(bad.error().message.find("$.render.mapped_readback"), std::string::npos) << bad.error().message;
+// The render switches that default to on (render.screen_regions,
+// render.mapped_readback): each on by default, off with --set, and only a
+// boolean (a reader that ignored its key would leave it on).
+TEST(Scene, RenderSwitchesAreBooleansOnByDefault) {
+    const std::pair<std::string, bool RenderOptions::*> switches[] = {
+        {"screen_regions", &RenderOptions::screen_regions}, {"mapped_readback", &RenderOptions::mapped_readback}};
+    for (const auto& [key, member] : switches) {
+        auto on = parse(kMinimalScene);
+        ASSERT_TRUE(on.ok()) << on.error().message;
+        EXPECT_TRUE(on->render.*member) << key;
+        auto off = parse(kMinimalScene, {"render." + key + "=false"});
+        ASSERT_TRUE(off.ok()) << off.error().message;
+        EXPECT_FALSE(off->render.*member) << key;
+        for (const std::string bad_value : {"4", "\"yes\""}) {
+            auto bad = parse(kMinimalScene, {"render." + key + "=" + bad_value});
+            ASSERT_FALSE(bad.ok()) << key << " = " << bad_value;
+            EXPECT_NE(bad.error().message.find("$.render." + key), std::string::npos) << bad.error().message;
+        }
+    }
 }
 
 TEST(Scene, SetOfAnUnknownKeyIsAnError) {
