@@ -168,6 +168,25 @@ const T* SortStage::mapped_texels(const vk::Image& image, std::uint32_t count, s
     return scratch.data();
 }
 
+// The first `count` keys, and with the indexed draws the case words into
+// frame_words_: in place from the classification's mapped images, or
+// copied out of the readback buffers.
+const float* SortStage::read_keys(const ClassifyPass& classify, std::uint32_t count) {
+    frame_words_ = nullptr;
+    if (mapped_) {
+        if (indexed_) frame_words_ = mapped_texels(classify.case_host(), count, case_host_);
+        return mapped_texels(classify.key_host(), count, keys_host_);
+    }
+    keys_host_.resize(count);
+    key_readback_.read(keys_host_.data(), VkDeviceSize(count) * 4);
+    if (indexed_) {
+        case_host_.resize(count);
+        case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);
+        frame_words_ = case_host_.data();
+    }
+    return keys_host_.data();
+}
+
 // Keys -> order -> draw commands on the device, with nothing read back but
 // the counters. Its own submission so the CPU clock times it (lavapipe's
 // timestamps miss compute).
@@ -195,23 +214,7 @@ Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const Class
 Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                           FrameStats& st) {
     auto t0 = Clock::now();
-    // The first `count` texels of the keys (and case words): in place, or
-    // copied out of the readback buffers.
-    const float* keys = nullptr;
-    frame_words_ = nullptr;
-    if (mapped_) {
-        keys = mapped_texels(classify.key_host(), count, keys_host_);
-        if (indexed_) frame_words_ = mapped_texels(classify.case_host(), count, case_host_);
-    } else {
-        keys_host_.resize(count);
-        key_readback_.read(keys_host_.data(), VkDeviceSize(count) * 4);
-        keys = keys_host_.data();
-        if (indexed_) {
-            case_host_.resize(count);
-            case_words_.read(case_host_.data(), VkDeviceSize(count) * 4);
-            frame_words_ = case_host_.data();
-        }
-    }
+    const float* keys = read_keys(classify, count);
     st.key_readback = mapped_ ? "mapped" : "copied";
     if (indexed_) {
         // The indexed classification counts nothing on the device: its case

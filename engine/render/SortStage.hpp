@@ -84,6 +84,7 @@ private:
                                       FrameStats& st);
     Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                    FrameStats& st);
+    const float* read_keys(const ClassifyPass& classify, std::uint32_t count);
     Result<std::uint32_t> write_region_indices(const PassContext& ctx, FanDrawList& list);
     std::uint32_t write_fan_commands(std::uint32_t visible);
     template <class T>

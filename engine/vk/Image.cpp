@@ -76,8 +76,8 @@ bool linear_attachments_mappable(Device& device, VkFormat format, std::uint32_t 
     if (device.info().type != "cpu") return false;
     VkImageFormatProperties props{};
     const VkResult r = vkGetPhysicalDeviceImageFormatProperties(
-        device.physical(), format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_LINEAR, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0,
-        &props);
+        device.physical(), format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_LINEAR,
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 0, &props);
     return r == VK_SUCCESS && width <= props.maxExtent.width && height <= props.maxExtent.height;
 }
 

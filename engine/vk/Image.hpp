@@ -38,7 +38,8 @@ public:
     std::uint32_t height() const { return desc_.height; }
     // A host_mapped image's first texel and the bytes from one row to the
     // next (vkGetImageSubresourceLayout); after the device's writes and a
-    // host-read barrier, read() makes them visible (non-coherent memory).
+    // host-read barrier, invalidate() makes them visible (non-coherent
+    // memory; a no-op on coherent memory).
     const void* mapped() const { return mapped_; }
     VkDeviceSize row_pitch() const { return row_pitch_; }
     void invalidate() const;
@@ -55,8 +56,9 @@ private:
     bool coherent_ = true;
 };
 
-// Whether colour attachments of `format`, width x height, can be linear
-// images in host-visible memory on this device, and are worth it: a CPU
+// Whether colour attachments of `format`, width x height (also copy
+// sources), can be linear images in host-visible memory on this device,
+// and are worth it: a CPU
 // device (lavapipe), whose device memory is host memory, so that reading
 // them in place costs nothing where a copy costs a pass over them. A GPU
 // would render into linear host memory slowly, and keeps its copies.
