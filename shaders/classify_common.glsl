@@ -282,9 +282,16 @@ void main() {
             vec4 w0, w1;
             thick_weights(cls, wabc, tcd, w0, w1);
             const vec2 params = c1 ? wabc.xy : c2 ? vec2(wabc.y, tcd) : c3 ? vec2(wabc.y, 0.0) : vec2(0.0);
-            vec3 X0, dX;
-            float s0, s1;
+            vec3 X0 = vec3(0.0), dX = vec3(0.0);
+            float s0 = 0.0, s1 = 0.0;
+#if PT_WRITE_THICK != 2
             thick_segment(w0, w1, A, B, C, D, Sp, (MUTANT & 2u) != 0u, X0, dX, s0, s1);
+#endif
+            // The thickness; 0 in the silhouette draw's classification,
+            // whose record gather rebuilds the thick segment from the
+            // parameters (draw_records.frag) and nothing reads it here:
+            // left out, so are the picks of the world positions it alone
+            // needs (W1: 2.6 ms of the pass, median of 6 paired rounds).
             geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
             key = depth;
             slot = cls;

@@ -59,7 +59,9 @@ PTVK_CONST uint PT_REGION_BITS = 4u;
 // attachments of the grid_width x grid_height classification pass) at
 // (tet % grid_width, tet / grid_width):
 //   image PT_GEOM (RGBA32F): x, y = thick-vertex parameters (below),
-//       z = thickness l at the thick vertex in world units,
+//       z = thickness l at the thick vertex in world units (0 from the
+//           silhouette draw's classification, classify_case.frag: its
+//           record gather rebuilds the thick segment itself),
 //       w = uintBitsToFloat(case word): table entry | (index << 16)
 //   image PT_KEY (R32F): sort key = distance from the eye to the centroid
 //       (perspective) or eye-space depth (orthographic); larger is farther.

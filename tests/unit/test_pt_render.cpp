@@ -240,7 +240,10 @@ TetMesh random_tet_soup(int n, double spread, std::mt19937& rng, Centre centre) 
 }
 
 // The classification images read back from the GPU agree with the CPU
-// classifier in double for a few thousand random tets and several cameras.
+// classifier in double for a few thousand random tets and several cameras,
+// in the classification of each draw: the silhouette draw's (the default),
+// which writes no thickness (its record gather rebuilds the segment), and
+// the indexed draw's, whose thickness is checked too.
 TEST_F(VkTest, GpuClassificationMatchesCpu) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -248,7 +251,8 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
     const int n = static_cast<int>(mesh.tet_count());
     const std::vector<double>& values = mesh.scalar();
     Scene s = basic_scene(32, 32, Colouring::Average);
-    for (int view = 0; view < 4; ++view) {
+    for (int view = 0; view < 8; ++view) {
+        s.render.draw = view < 4 ? DrawPath::Silhouette : DrawPath::Indexed;
         s.camera.projection = view % 2 ? Projection::Orthographic : Projection::Perspective;
         s.camera.direction = glm::dvec3(u(rng), u(rng), u(rng));
         auto r = PtRenderer::create(*device, mesh, s);
@@ -279,7 +283,8 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
             }
             if (want.cls >= 1 && want.cls <= 4) {
                 EXPECT_EQ(word & 0xffffu, want.word & 0xffffu) << "tet " << t;
-                worst_l = std::max(worst_l, std::abs(cls->geom[4 * t + 2] - want.thickness) / (1e-3 + want.thickness));
+                if (s.render.draw == DrawPath::Indexed)
+                    worst_l = std::max(worst_l, std::abs(cls->geom[4 * t + 2] - want.thickness) / (1e-3 + want.thickness));
                 worst_key = std::max(worst_key, std::abs(cls->keys[t] - want.key) / want.key);
             }
         }
@@ -346,38 +351,43 @@ TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
 // thick vertex's parameter on ab is where the line cd meets ab (the affine
 // dependency), on the GPU as in the CPU classifier (class 3 of Marroquim et
 // al. 2006, Section 3.1). The GPU used to project d perpendicularly onto ab
-// instead, 8e-5 away here.
+// instead, 8e-5 away here. In the silhouette and the indexed draws'
+// classifications; the indexed one's thickness too (the silhouette's
+// writes none).
 TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
     TetMesh mesh;
     mesh.positions = {{0.0, 0.0, 0.0}, {4.0, 0.0, 1.0}, {1.0, 3.0, 0.5}, {1.5, 0.002, 2.0}};
     mesh.tets = {{0, 1, 2, 3}};
     mesh.add_scalar("s", {0.0, 1.0, 0.5, 0.25});
-    Scene s = basic_scene(32, 32, Colouring::Average);
-    s.render.zero_tolerance = 1e-3;  // |cross| / S^2 = 5e-4 here: d counts as on ab
-    s.camera.projection = Projection::Orthographic;
-    s.camera.direction = glm::dvec3(0.0, 0.0, 1.0);
-    auto r = PtRenderer::create(*device, mesh, s);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-    ASSERT_TRUE((*r)->render(cam).ok());
-    auto cls = (*r)->read_classification();
-    ASSERT_TRUE(cls.ok()) << cls.error().message;
-    std::array<glm::dvec3, 4> v;
-    for (int k = 0; k < 4; ++k) v[k] = glm::dvec3(glm::vec3(mesh.positions[k] - (*r)->origin()));
-    const CpuTetClass want = classify_tet(v, {0.0, 1.0, 0.5, 0.25}, {cam.view, cam.proj, cam.eye, cam.ortho},
-                                          s.render.zero_tolerance);
-    std::uint32_t word;
-    std::memcpy(&word, &cls->geom[3], 4);
-    ASSERT_EQ(want.cls, 3u);
-    ASSERT_EQ(word & 0xffffu, want.word & 0xffffu);
-    EXPECT_NEAR(cls->geom[0], want.params.x, 2e-6);
-    EXPECT_NEAR(cls->geom[2], want.thickness, 1e-5);
-    // The perpendicular projection of d onto ab, the old GPU parameter, is
-    // measurably elsewhere: the check above tells the two apart.
-    const auto o = ptvk::case_order(want.word);
-    const glm::dvec2 pa(v[o[0]]), pb(v[o[1]]), pd(v[o[3]]);
-    const double u_perp = glm::dot(pd - pa, pb - pa) / glm::dot(pb - pa, pb - pa);
-    EXPECT_GT(std::abs(u_perp - want.params.x), 2e-5);
+    for (const DrawPath draw : {DrawPath::Silhouette, DrawPath::Indexed}) {
+        Scene s = basic_scene(32, 32, Colouring::Average);
+        s.render.draw = draw;
+        s.render.zero_tolerance = 1e-3;  // |cross| / S^2 = 5e-4 here: d counts as on ab
+        s.camera.projection = Projection::Orthographic;
+        s.camera.direction = glm::dvec3(0.0, 0.0, 1.0);
+        auto r = PtRenderer::create(*device, mesh, s);
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+        ASSERT_TRUE((*r)->render(cam).ok());
+        auto cls = (*r)->read_classification();
+        ASSERT_TRUE(cls.ok()) << cls.error().message;
+        std::array<glm::dvec3, 4> v;
+        for (int k = 0; k < 4; ++k) v[k] = glm::dvec3(glm::vec3(mesh.positions[k] - (*r)->origin()));
+        const CpuTetClass want = classify_tet(v, {0.0, 1.0, 0.5, 0.25}, {cam.view, cam.proj, cam.eye, cam.ortho},
+                                              s.render.zero_tolerance);
+        std::uint32_t word;
+        std::memcpy(&word, &cls->geom[3], 4);
+        ASSERT_EQ(want.cls, 3u);
+        ASSERT_EQ(word & 0xffffu, want.word & 0xffffu);
+        EXPECT_NEAR(cls->geom[0], want.params.x, 2e-6);
+        if (draw == DrawPath::Indexed) EXPECT_NEAR(cls->geom[2], want.thickness, 1e-5);
+        // The perpendicular projection of d onto ab, the old GPU parameter, is
+        // measurably elsewhere: the check above tells the two apart.
+        const auto o = ptvk::case_order(want.word);
+        const glm::dvec2 pa(v[o[0]]), pb(v[o[1]]), pd(v[o[3]]);
+        const double u_perp = glm::dot(pd - pa, pb - pa) / glm::dot(pb - pa, pb - pa);
+        EXPECT_GT(std::abs(u_perp - want.params.x), 2e-5);
+    }
 }
 
 // The psi table is computed and uploaded only when a frame reads it: never
@@ -460,7 +470,8 @@ TEST_F(VkTest, OnlyTheSelectedColouringIsBuilt) {
 // tests) and a vertex above the middle of an edge projects onto that edge
 // (class 3, one zero test). Coordinates are exact in float after
 // recentring, so the zero tests are exactly zero on the GPU too; the image
-// matches the CPU ray integration like any other tet.
+// matches the CPU ray integration like any other tet, in the silhouette
+// and the indexed draw (whose classification writes the thickness).
 TEST_F(VkTest, EdgeOnTetsAreClass3And4) {
     struct Case {
         std::array<glm::dvec3, 4> v;
@@ -470,50 +481,53 @@ TEST_F(VkTest, EdgeOnTetsAreClass3And4) {
         {{glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)}, 4u},
         {{glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0.5, 0, 1)}, 3u},
     };
-    for (const Case& c : cases) {
-        TetMesh mesh;
-        mesh.positions.assign(c.v.begin(), c.v.end());
-        mesh.tets = {{0, 1, 2, 3}};
-        mesh.add_scalar("s", {0.0, 1.0, 0.5, 0.25});
-        Scene s = basic_scene(48, 48, Colouring::Average);
-        s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 0.5}, {1.0, {0.0, 0.4, 1.0}, 4.0}};
-        s.camera.projection = Projection::Orthographic;
-        s.camera.direction = glm::dvec3(0, 0, 1);
-        s.camera.up = glm::dvec3(0, 1, 0);
-        auto r = PtRenderer::create(*device, mesh, s);
-        ASSERT_TRUE(r.ok()) << r.error().message;
-        const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-        auto st = (*r)->render(cam);
-        ASSERT_TRUE(st.ok());
-        EXPECT_EQ(st->per_class[c.cls], 1u) << "expected class " << c.cls;
-        auto cls = (*r)->read_classification();
-        ASSERT_TRUE(cls.ok());
-        EXPECT_NEAR(cls->geom[2], 1.0, 1e-6) << "thickness of the edge-on segment";
-        auto img = (*r)->read_image();
-        ASSERT_TRUE(img.ok());
-        std::array<glm::dvec3, 4> v;
-        for (int i = 0; i < 4; ++i) v[i] = c.v[i] - (*r)->origin();
-        const std::array<double, 4> sc = {0.0, 1.0, 0.5, 0.25};
-        double worst = 0;
-        int compared = 0;
-        for (std::uint32_t y = 1; y + 1 < 48; ++y)
-            for (std::uint32_t x = 1; x + 1 < 48; ++x) {
-                bool inside = true;
-                for (int dy = -1; dy <= 1 && inside; ++dy)
-                    for (int dx = -1; dx <= 1 && inside; ++dx) {
-                        double a0, a1;
-                        inside = clip_ray(pixel_ray(cam, x + dx, y + dy, 48, 48), v, a0, a1);
-                    }
-                double t0, t1;
-                const Ray ray = pixel_ray(cam, x, y, 48, 48);
-                if (!inside || !clip_ray(ray, v, t0, t1)) continue;
-                const double sm = 0.5 * (tet_scalar(v, sc, ray.origin + t0 * ray.dir) + tet_scalar(v, sc, ray.origin + t1 * ray.dir));
-                const double a = 1.0 - std::exp(-(0.5 + 3.5 * sm) * (t1 - t0));
-                worst = std::max(worst, std::abs(double((*img)[4 * (std::size_t(y) * 48 + x) + 3]) - a));
-                ++compared;
-            }
-        EXPECT_GT(compared, 50);
-        EXPECT_LT(worst, 2e-4) << "class " << c.cls;
+    for (const DrawPath draw : {DrawPath::Silhouette, DrawPath::Indexed}) {
+        for (const Case& c : cases) {
+            TetMesh mesh;
+            mesh.positions.assign(c.v.begin(), c.v.end());
+            mesh.tets = {{0, 1, 2, 3}};
+            mesh.add_scalar("s", {0.0, 1.0, 0.5, 0.25});
+            Scene s = basic_scene(48, 48, Colouring::Average);
+            s.render.draw = draw;
+            s.tf.points = {{0.0, {1.0, 0.2, 0.0}, 0.5}, {1.0, {0.0, 0.4, 1.0}, 4.0}};
+            s.camera.projection = Projection::Orthographic;
+            s.camera.direction = glm::dvec3(0, 0, 1);
+            s.camera.up = glm::dvec3(0, 1, 0);
+            auto r = PtRenderer::create(*device, mesh, s);
+            ASSERT_TRUE(r.ok()) << r.error().message;
+            const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
+            auto st = (*r)->render(cam);
+            ASSERT_TRUE(st.ok());
+            EXPECT_EQ(st->per_class[c.cls], 1u) << "expected class " << c.cls;
+            auto cls = (*r)->read_classification();
+            ASSERT_TRUE(cls.ok());
+            if (draw == DrawPath::Indexed) EXPECT_NEAR(cls->geom[2], 1.0, 1e-6) << "thickness of the edge-on segment";
+            auto img = (*r)->read_image();
+            ASSERT_TRUE(img.ok());
+            std::array<glm::dvec3, 4> v;
+            for (int i = 0; i < 4; ++i) v[i] = c.v[i] - (*r)->origin();
+            const std::array<double, 4> sc = {0.0, 1.0, 0.5, 0.25};
+            double worst = 0;
+            int compared = 0;
+            for (std::uint32_t y = 1; y + 1 < 48; ++y)
+                for (std::uint32_t x = 1; x + 1 < 48; ++x) {
+                    bool inside = true;
+                    for (int dy = -1; dy <= 1 && inside; ++dy)
+                        for (int dx = -1; dx <= 1 && inside; ++dx) {
+                            double a0, a1;
+                            inside = clip_ray(pixel_ray(cam, x + dx, y + dy, 48, 48), v, a0, a1);
+                        }
+                    double t0, t1;
+                    const Ray ray = pixel_ray(cam, x, y, 48, 48);
+                    if (!inside || !clip_ray(ray, v, t0, t1)) continue;
+                    const double sm = 0.5 * (tet_scalar(v, sc, ray.origin + t0 * ray.dir) + tet_scalar(v, sc, ray.origin + t1 * ray.dir));
+                    const double a = 1.0 - std::exp(-(0.5 + 3.5 * sm) * (t1 - t0));
+                    worst = std::max(worst, std::abs(double((*img)[4 * (std::size_t(y) * 48 + x) + 3]) - a));
+                    ++compared;
+                }
+            EXPECT_GT(compared, 50);
+            EXPECT_LT(worst, 2e-4) << "class " << c.cls << ", " << draw_path_name(draw);
+        }
     }
 }
 
