@@ -291,7 +291,7 @@ void main() {
             // whose record gather rebuilds the thick segment from the
             // parameters (draw_records.frag) and nothing reads it here:
             // left out, so are the picks of the world positions it alone
-            // needs (W1: 2.6 ms of the pass, median of 6 paired rounds).
+            // needs (W1: 1.2 ms of the pass, median of 6 paired rounds).
             geom = vec4(params, length(dX), uintBitsToFloat(word | (index << PT_CASE_INDEX_SHIFT)));
             key = depth;
             slot = cls;
