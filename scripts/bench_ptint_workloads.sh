@@ -19,13 +19,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${PTVK_BIN:-./build/ptvk}
 DATA=${DATA:-../shared/data}
-MESHES=${PTVK_BENCH_MESHES:-build/bench_meshes}
 OUT=$(mktemp -d)
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$OUT}
-if [ ! -f "$MESHES/grid48.off" ]; then
-  mkdir -p "$MESHES"
-  /usr/bin/python3 ../shared/tools/gen_off.py 48 "$MESHES/grid48.off" >/dev/null
-fi
+. scripts/bench_meshes.sh
 SETS=()
 for s in ${SET:-}; do SETS+=(--set "$s"); done
 WORKLOADS=("$@")
