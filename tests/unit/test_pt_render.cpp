@@ -380,7 +380,9 @@ TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
         ASSERT_EQ(want.cls, 3u);
         ASSERT_EQ(word & 0xffffu, want.word & 0xffffu);
         EXPECT_NEAR(cls->geom[0], want.params.x, 2e-6);
-        if (draw == DrawPath::Indexed) EXPECT_NEAR(cls->geom[2], want.thickness, 1e-5);
+        if (draw == DrawPath::Indexed) {
+            EXPECT_NEAR(cls->geom[2], want.thickness, 1e-5);
+        }
         // The perpendicular projection of d onto ab, the old GPU parameter, is
         // measurably elsewhere: the check above tells the two apart.
         const auto o = ptvk::case_order(want.word);
@@ -501,7 +503,9 @@ TEST_F(VkTest, EdgeOnTetsAreClass3And4) {
             EXPECT_EQ(st->per_class[c.cls], 1u) << "expected class " << c.cls;
             auto cls = (*r)->read_classification();
             ASSERT_TRUE(cls.ok());
-            if (draw == DrawPath::Indexed) EXPECT_NEAR(cls->geom[2], 1.0, 1e-6) << "thickness of the edge-on segment";
+            if (draw == DrawPath::Indexed) {
+                EXPECT_NEAR(cls->geom[2], 1.0, 1e-6) << "thickness of the edge-on segment";
+            }
             auto img = (*r)->read_image();
             ASSERT_TRUE(img.ok());
             std::array<glm::dvec3, 4> v;
