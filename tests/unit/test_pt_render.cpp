@@ -239,6 +239,23 @@ TetMesh random_tet_soup(int n, double spread, std::mt19937& rng, Centre centre) 
     return mesh;
 }
 
+// One frame of `s` from its own camera, and the classification it wrote
+// (read back from the device).
+struct Classified {
+    std::unique_ptr<PtRenderer> renderer;
+    CameraState cam;
+    FrameStats stats;
+    PtRenderer::Classification cls;
+};
+Result<Classified> classify_once(vk::Device& device, const TetMesh& mesh, const Scene& s) {
+    Classified out;
+    PTVK_TRY(out.renderer, PtRenderer::create(device, mesh, s));
+    out.cam = make_camera(s.camera, mesh.bounds(), out.renderer->origin(), 1.0);
+    PTVK_TRY(out.stats, out.renderer->render(out.cam));
+    PTVK_TRY(out.cls, out.renderer->read_classification());
+    return out;
+}
+
 // The classification images read back from the GPU agree with the CPU
 // classifier in double for a few thousand random tets and several cameras,
 // in the classification of each draw: the silhouette draw's (the default),
@@ -255,12 +272,11 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
         s.render.draw = view < 4 ? DrawPath::Silhouette : DrawPath::Indexed;
         s.camera.projection = view % 2 ? Projection::Orthographic : Projection::Perspective;
         s.camera.direction = glm::dvec3(u(rng), u(rng), u(rng));
-        auto r = PtRenderer::create(*device, mesh, s);
-        ASSERT_TRUE(r.ok()) << r.error().message;
-        const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-        ASSERT_TRUE((*r)->render(cam).ok());
-        auto cls = (*r)->read_classification();
-        ASSERT_TRUE(cls.ok()) << cls.error().message;
+        auto run = classify_once(*device, mesh, s);
+        ASSERT_TRUE(run.ok()) << run.error().message;
+        const CameraState& cam = run->cam;
+        const PtRenderer::Classification* cls = &run->cls;
+        const auto& r = run->renderer;
         const CpuCamera cc{cam.view, cam.proj, cam.eye, cam.ortho};
         int mismatches = 0;
         double worst_l = 0, worst_key = 0;
@@ -269,7 +285,7 @@ TEST_F(VkTest, GpuClassificationMatchesCpu) {
             std::array<double, 4> sv;
             for (int k = 0; k < 4; ++k) {
                 // The GPU sees float positions relative to the origin.
-                const glm::dvec3 q = mesh.positions[mesh.tets[t][k]] - (*r)->origin();
+                const glm::dvec3 q = mesh.positions[mesh.tets[t][k]] - r->origin();
                 v[k] = glm::dvec3(glm::vec3(q));
                 sv[k] = values[mesh.tets[t][k]];
             }
@@ -315,12 +331,11 @@ TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
     s.camera.target = glm::dvec3(0.0, 0.0, 0.0);
     s.camera.near_plane = 1.0;
     s.camera.fov_y_deg = 60.0;
-    auto r = PtRenderer::create(*device, mesh, s);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-    ASSERT_TRUE((*r)->render(cam).ok());
-    auto cls = (*r)->read_classification();
-    ASSERT_TRUE(cls.ok()) << cls.error().message;
+    auto run = classify_once(*device, mesh, s);
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    const CameraState& cam = run->cam;
+    const PtRenderer::Classification* cls = &run->cls;
+    const auto& r = run->renderer;
     const CpuCamera cc{cam.view, cam.proj, cam.eye, cam.ortho};
     int mismatches = 0, near_tets = 0, cpu_w_only = 0;
     for (int t = 0; t < n; ++t) {
@@ -328,7 +343,7 @@ TEST_F(VkTest, GpuAndCpuAgreeOnTetsStraddlingTheNearPlane) {
         std::array<double, 4> sv;
         bool w_nonpositive = false;
         for (int k = 0; k < 4; ++k) {
-            const glm::dvec3 q = mesh.positions[mesh.tets[t][k]] - (*r)->origin();
+            const glm::dvec3 q = mesh.positions[mesh.tets[t][k]] - r->origin();
             v[k] = glm::dvec3(glm::vec3(q));
             sv[k] = values[mesh.tets[t][k]];
             w_nonpositive = w_nonpositive || !((cc.proj * cc.view * glm::dvec4(v[k], 1.0)).w > 0.0);
@@ -365,14 +380,13 @@ TEST_F(VkTest, GpuClass3ParameterIsTheCpuClassifiers) {
         s.render.zero_tolerance = 1e-3;  // |cross| / S^2 = 5e-4 here: d counts as on ab
         s.camera.projection = Projection::Orthographic;
         s.camera.direction = glm::dvec3(0.0, 0.0, 1.0);
-        auto r = PtRenderer::create(*device, mesh, s);
-        ASSERT_TRUE(r.ok()) << r.error().message;
-        const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-        ASSERT_TRUE((*r)->render(cam).ok());
-        auto cls = (*r)->read_classification();
-        ASSERT_TRUE(cls.ok()) << cls.error().message;
+        auto run = classify_once(*device, mesh, s);
+        ASSERT_TRUE(run.ok()) << run.error().message;
+        const CameraState& cam = run->cam;
+        const PtRenderer::Classification* cls = &run->cls;
+        const auto& r = run->renderer;
         std::array<glm::dvec3, 4> v;
-        for (int k = 0; k < 4; ++k) v[k] = glm::dvec3(glm::vec3(mesh.positions[k] - (*r)->origin()));
+        for (int k = 0; k < 4; ++k) v[k] = glm::dvec3(glm::vec3(mesh.positions[k] - r->origin()));
         const CpuTetClass want = classify_tet(v, {0.0, 1.0, 0.5, 0.25}, {cam.view, cam.proj, cam.eye, cam.ortho},
                                               s.render.zero_tolerance);
         std::uint32_t word;
@@ -495,21 +509,19 @@ TEST_F(VkTest, EdgeOnTetsAreClass3And4) {
             s.camera.projection = Projection::Orthographic;
             s.camera.direction = glm::dvec3(0, 0, 1);
             s.camera.up = glm::dvec3(0, 1, 0);
-            auto r = PtRenderer::create(*device, mesh, s);
-            ASSERT_TRUE(r.ok()) << r.error().message;
-            const CameraState cam = make_camera(s.camera, mesh.bounds(), (*r)->origin(), 1.0);
-            auto st = (*r)->render(cam);
-            ASSERT_TRUE(st.ok());
-            EXPECT_EQ(st->per_class[c.cls], 1u) << "expected class " << c.cls;
-            auto cls = (*r)->read_classification();
-            ASSERT_TRUE(cls.ok());
+            auto run = classify_once(*device, mesh, s);
+            ASSERT_TRUE(run.ok()) << run.error().message;
+            const CameraState& cam = run->cam;
+            const PtRenderer::Classification* cls = &run->cls;
+            const auto& r = run->renderer;
+            EXPECT_EQ(run->stats.per_class[c.cls], 1u) << "expected class " << c.cls;
             if (draw == DrawPath::Indexed) {
                 EXPECT_NEAR(cls->geom[2], 1.0, 1e-6) << "thickness of the edge-on segment";
             }
-            auto img = (*r)->read_image();
+            auto img = r->read_image();
             ASSERT_TRUE(img.ok());
             std::array<glm::dvec3, 4> v;
-            for (int i = 0; i < 4; ++i) v[i] = c.v[i] - (*r)->origin();
+            for (int i = 0; i < 4; ++i) v[i] = c.v[i] - r->origin();
             const std::array<double, 4> sc = {0.0, 1.0, 0.5, 0.25};
             double worst = 0;
             int compared = 0;
