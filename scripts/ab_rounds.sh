@@ -4,8 +4,9 @@
 # this project's VM moves by 10-15% over minutes) falls on all of them
 # alike. Prints, per variant, the range and median over the rounds of the
 # mean frame (first frame excluded: shader compilation), its draw and
-# classify stages, and the median and range of the per-round difference of
-# the frame against the first variant. Figures are printed, never asserted.
+# classify stages and the CPU's sort + upload, and the median and range of
+# the per-round difference of the frame against the first variant. Figures
+# are printed, never asserted.
 #
 #   scripts/ab_rounds.sh SCENE FRAMES ROUNDS LABEL=BINARY[@SET,SET...] ...
 #   e.g. scripts/ab_rounds.sh scenes/bench/w1_grid48.json 8 5 \
@@ -44,8 +45,10 @@ for label in labels:
     total = [stage(label, r, "total") for r in range(1, rounds + 1)]
     draw = [stage(label, r, "draw_submit") for r in range(1, rounds + 1)]
     classify = [stage(label, r, "classify_submit") for r in range(1, rounds + 1)]
+    cpu = [stage(label, r, "sort") + stage(label, r, "upload") for r in range(1, rounds + 1)]
     diff = [t - stage(labels[0], r, "total") for r, t in enumerate(total, 1)]
     print(f"{label}: frame {min(total):.0f}-{max(total):.0f} ms (median {st.median(total):.0f}), "
-          f"draw median {st.median(draw):.0f}, classify median {st.median(classify):.1f}; "
+          f"draw median {st.median(draw):.0f}, classify median {st.median(classify):.1f}, "
+          f"sort + upload median {st.median(cpu):.1f}; "
           f"against {labels[0]}: median {st.median(diff):+.0f} ms [{min(diff):+.0f}, {max(diff):+.0f}]")
 PY

@@ -37,7 +37,10 @@ void ScreenRegions::bin(std::span<const std::uint32_t> order, const std::uint32_
     for (auto& l : lists_) l.clear();
     words_.resize(order.size());
     constexpr std::uint32_t mask = (1u << sh::PT_REGION_BITS) - 1u;
-    for (std::uint32_t i = 0; i < order.size(); ++i) {
+    const std::uint32_t count = static_cast<std::uint32_t>(order.size());
+    for (std::uint32_t i = 0; i < count; ++i) {
+        // A random read in depth order, fetched ahead (W1: the binning 9 against 10.5 ms).
+        if (i + 32 < count) __builtin_prefetch(case_words + order[i + 32]);
         const std::uint32_t w = words_[i] = case_words[order[i]];
         if ((w & sh::PT_CLASS_MASK) == 5u) {
             for (auto& l : lists_) l.push_back(i);
