@@ -160,6 +160,97 @@ uint screen_regions(vec2 pa, vec2 pb, vec2 pc, vec2 pd) {
 }
 #endif
 
+// The four vertices' clip positions and NDC xy. A vertex at or behind the
+// near plane cannot be projected: `behind` marks the tet for the
+// near-plane path (class 5) instead of dropping it. (One definition with
+// CpuClassifier: in front of the near plane, clip z < 0, or at or behind
+// the eye, w <= 0.)
+bool project(vec3 P[4], out vec4 clip[4], out vec2 p[4]) {
+    bool behind = false;
+    for (int i = 0; i < 4; ++i) {
+        clip[i] = frame.view_proj * vec4(P[i], 1.0);
+        behind = behind || clip[i].z < 0.0 || clip[i].w <= 0.0;
+        p[i] = clip[i].xy / clip[i].w;
+    }
+    return behind;
+}
+
+// The zero test's tolerance (ZERO_TOLERANCE above) and S^2, the longest
+// projected edge squared.
+float zero_tolerance(vec2 p[4], out float size2) {
+    float pmax = 0.0;
+    size2 = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        pmax = max(pmax, max(abs(p[i].x), abs(p[i].y)));
+        for (int j = i + 1; j < 4; ++j) {
+            const vec2 e = p[j] - p[i];
+            size2 = max(size2, dot(e, e));
+        }
+    }
+    return ZERO_TOLERANCE * size2 +
+           ((MUTANT & 1u) != 0u ? 0.0 : 16.0 * PT_FLOAT_EPS * (pmax + 1.0) * sqrt(size2));
+}
+
+// The four cross-product sign tests (Section 3.1): [p1-p0 x p2-p0],
+// [p1-p0 x p3-p0], [p2-p0 x p3-p0], [p1-p2 x p1-p3].
+vec4 case_crosses(vec2 p[4]) {
+    return vec4(cross2(p[1] - p[0], p[2] - p[0]), cross2(p[1] - p[0], p[3] - p[0]), cross2(p[2] - p[0], p[3] - p[0]),
+                cross2(p[1] - p[2], p[1] - p[3]));
+}
+
+// The case table's index of the four tests' outcomes (0 negative, 1 zero,
+// 2 positive), in base 3.
+uint case_index(vec4 cr, float tol) {
+    return uint(27 * ternary(cr.x, tol) + 9 * ternary(cr.y, tol) + 3 * ternary(cr.z, tol) + ternary(cr.w, tol));
+}
+
+// The thick vertex's world-space (perspective-correct) weights for a tet of
+// class 1 to 3 whose permuted vertices (a, b, c, d) have (p.x, p.y, w, 1/w)
+// ra..rd: wabc the weights of a, b, c, tcd the parameter on cd, and u
+// ab's screen parameter (class 2). Screen-space parameters are two ratios
+// over one denominator:
+//   class 1, d inside triangle abc: the barycentrics of d,
+//     la = [bd x cd] / [ba x ca], lb = [cd x ad] / [ba x ca];
+//   class 2, segments ab and cd cross (each gets ITS OWN parameter; the
+//     flaw of VTK and DiffTetVR is to reuse one):
+//     u = [ca x cd] / [ab x cd], v = [ca x ab] / [ab x cd];
+//   class 3, d on segment ab: where line cd meets ab, from the affine
+//     dependency f = (c4, -c3, c2, -c1) of the four points (the cross
+//     products cr), perspective corrected below:
+//     t = f_b w_a / (f_b w_a + f_a w_b), exactly CpuClassifier's (one
+//     definition).
+// The classes share one straight-line path with their differences in
+// selects: llvmpipe runs every class's branch under a mask.
+void thick_parameters(uint cls, uvec4 perm, vec4 cr, vec4 ra, vec4 rb, vec4 rc, vec4 rd, out vec3 wabc,
+                      out float tcd, out float u) {
+    const vec2 pa = ra.xy, pb = rb.xy, pc = rc.xy, pd = rd.xy;
+    const vec4 iw = vec4(ra.w, rb.w, rc.w, rd.w);
+    const bool c1 = cls == 1u;
+    const vec2 ab = pb - pa;
+    const vec2 x1 = c1 ? pb - pd : pc - pa, y1 = c1 ? pc - pd : pd - pc;
+    const vec2 x2 = c1 ? pc - pd : pc - pa, y2 = c1 ? pa - pd : ab;
+    const float n1 = cross2(x1, y1);
+    const float n2 = cross2(x2, y2);
+    const float den = cross2(ab, c1 ? pc - pa : pd - pc);
+    const float q1 = n1 / den, q2 = n2 / den;
+    // Screen weights divided by clip w, renormalised. Class 1 weighs a, b,
+    // c by (la, lb, 1 - la - lb); classes 2 and 3 weigh a, b by (1 - u, u),
+    // and class 2 also c, d by (1 - v, v).
+    u = clamp(q1, 0.0, 1.0);
+    const float v = clamp(q2, 0.0, 1.0);
+    const vec3 sw = c1 ? vec3(q1, q2, 1.0 - q1 - q2) : vec3(1.0 - u, u, 0.0);
+    wabc = sw * iw.xyz;
+    wabc /= (wabc.x + wabc.y + wabc.z);
+    if (cls == 3u) {
+        const vec4 f = vec4(cr.w, -cr.z, cr.y, -cr.x);
+        const float num = pick(f, perm.y) * ra.z, den3 = num + pick(f, perm.x) * rb.z;
+        const float t = den3 != 0.0 ? clamp(num / den3, 0.0, 1.0) : 0.5;
+        wabc = vec3(1.0 - t, t, 0.0);
+    }
+    const vec2 wcd = vec2((1.0 - v) * iw.z, v * iw.w);
+    tcd = wcd.y / (wcd.x + wcd.y);
+}
+
 void main() {
     const uint tet = (uint(gl_FragCoord.y) << frame.grid_shift) | uint(gl_FragCoord.x);
     if (tet >= frame.classified_count) return;
@@ -184,16 +275,7 @@ void main() {
     uint regions = 0u;  // the silhouette's screen-region range (PT_REGION_SHIFT)
     vec4 clip[4];
     vec2 p[4];
-    bool behind = false;
-    for (int i = 0; i < 4; ++i) {
-        clip[i] = frame.view_proj * vec4(P[i], 1.0);
-        // A vertex at or behind the near plane cannot be projected: the tet
-        // is marked for the near-plane path (class 5) instead of being dropped.
-        // (One definition with CpuClassifier: in front of the near plane,
-        // clip z < 0, or at or behind the eye, w <= 0.)
-        behind = behind || clip[i].z < 0.0 || clip[i].w <= 0.0;
-        p[i] = clip[i].xy / clip[i].w;
-    }
+    const bool behind = project(P, clip, p);
     const vec3 center = 0.25 * (P[0] + P[1] + P[2] + P[3]);
     const float depth = frame.eye_ortho.w > 0.5 ? view_depth(center) : distance(center, frame.eye_ortho.xyz);
     if (tet_is_transparent(vec4(S[0], S[1], S[2], S[3]))) {
@@ -203,20 +285,10 @@ void main() {
         key = depth;
         slot = 5u;
     } else {
-        float size2 = 0.0, pmax = 0.0;
-        for (int i = 0; i < 4; ++i) {
-            pmax = max(pmax, max(abs(p[i].x), abs(p[i].y)));
-            for (int j = i + 1; j < 4; ++j) {
-                const vec2 e = p[j] - p[i];
-                size2 = max(size2, dot(e, e));
-            }
-        }
-        const float tol = ZERO_TOLERANCE * size2 +
-                          ((MUTANT & 1u) != 0u ? 0.0 : 16.0 * PT_FLOAT_EPS * (pmax + 1.0) * sqrt(size2));
-        const vec4 cr = vec4(cross2(p[1] - p[0], p[2] - p[0]), cross2(p[1] - p[0], p[3] - p[0]),
-                             cross2(p[2] - p[0], p[3] - p[0]), cross2(p[1] - p[2], p[1] - p[3]));
-        const int t1 = ternary(cr.x, tol), t2 = ternary(cr.y, tol), t3 = ternary(cr.z, tol), t4 = ternary(cr.w, tol);
-        const uint index = uint(27 * t1 + 9 * t2 + 3 * t3 + t4);
+        float size2;
+        const float tol = zero_tolerance(p, size2);
+        const vec4 cr = case_crosses(p);
+        const uint index = case_index(cr, tol);
         const uint word = case_words[index / 4u][index % 4u];
         const uint cls = case_class(word);
         if (cls == 0u || !(size2 > 0.0)) {
@@ -224,10 +296,7 @@ void main() {
             geom = vec4(0.0, 0.0, 0.0, uintBitsToFloat(index << PT_CASE_INDEX_SHIFT));
             slot = 0u;
         } else {
-            // The case's permutation (a, b, c, d), applied once: llvmpipe
-            // runs every class's branch under a mask, so the classes share
-            // one straight-line path with their differences in selects
-            // (as fan_vertex.glsl does for the fan slots).
+            // The case's permutation (a, b, c, d), applied once.
             const uvec4 perm = uvec4(case_vertex(word, 0u), case_vertex(word, 1u), case_vertex(word, 2u),
                                      case_vertex(word, 3u));
             // Each vertex as (x, y, z, s) and (p.x, p.y, w, 1 / w).
@@ -236,56 +305,24 @@ void main() {
                 Q[i] = vec4(P[i], S[i]);
                 R[i] = vec4(p[i], clip[i].w, 1.0 / clip[i].w);
             }
-            const vec4 qa = pick(Q[0], Q[1], Q[2], Q[3], perm.x), qb = pick(Q[0], Q[1], Q[2], Q[3], perm.y);
-            const vec4 qc = pick(Q[0], Q[1], Q[2], Q[3], perm.z), qd = pick(Q[0], Q[1], Q[2], Q[3], perm.w);
             const vec4 ra = pick(R[0], R[1], R[2], R[3], perm.x), rb = pick(R[0], R[1], R[2], R[3], perm.y);
             const vec4 rc = pick(R[0], R[1], R[2], R[3], perm.z), rd = pick(R[0], R[1], R[2], R[3], perm.w);
-            const vec2 pa = ra.xy, pb = rb.xy, pc = rc.xy, pd = rd.xy;
-            const vec3 A = qa.xyz, B = qb.xyz, C = qc.xyz, D = qd.xyz;
-            const vec4 Sp = vec4(qa.w, qb.w, qc.w, qd.w);
-            const vec4 iw = vec4(ra.w, rb.w, rc.w, rd.w);
-            // Screen-space parameters, two ratios over one denominator:
-            //   class 1, d inside triangle abc: the barycentrics of d,
-            //     la = [bd x cd] / [ba x ca], lb = [cd x ad] / [ba x ca];
-            //   class 2, segments ab and cd cross (each gets ITS OWN
-            //     parameter; the flaw of VTK and DiffTetVR is to reuse one):
-            //     u = [ca x cd] / [ab x cd], v = [ca x ab] / [ab x cd];
-            //   class 3, d on segment ab: where line cd meets ab, from the
-            //     affine dependency f = (c4, -c3, c2, -c1) of the four points
-            //     (the cross products above), perspective corrected below:
-            //     t = f_b w_a / (f_b w_a + f_a w_b), exactly CpuClassifier's
-            //     (one definition).
-            const bool c1 = cls == 1u, c2 = cls == 2u, c3 = cls == 3u;
-            const vec2 ab = pb - pa;
-            const vec2 x1 = c1 ? pb - pd : pc - pa, y1 = c1 ? pc - pd : pd - pc;
-            const vec2 x2 = c1 ? pc - pd : pc - pa, y2 = c1 ? pa - pd : ab;
-            const float n1 = cross2(x1, y1);
-            const float n2 = cross2(x2, y2);
-            const float den = cross2(ab, c1 ? pc - pa : pd - pc);
-            const float q1 = n1 / den, q2 = n2 / den;
-            // World-space (perspective-correct) weights: screen weights
-            // divided by clip w, renormalised. Class 1 weighs a, b, c by
-            // (la, lb, 1 - la - lb); classes 2 and 3 weigh a, b by (1 - u, u),
-            // and class 2 also c, d by (1 - v, v).
-            const float u = clamp(q1, 0.0, 1.0), v = clamp(q2, 0.0, 1.0);
-            const vec3 sw = c1 ? vec3(q1, q2, 1.0 - q1 - q2) : vec3(1.0 - u, u, 0.0);
-            vec3 wabc = sw * iw.xyz;
-            wabc /= (wabc.x + wabc.y + wabc.z);
-            if (c3) {
-                const vec4 f = vec4(cr.w, -cr.z, cr.y, -cr.x);
-                const float num = pick(f, perm.y) * ra.z, den3 = num + pick(f, perm.x) * rb.z;
-                const float t = den3 != 0.0 ? clamp(num / den3, 0.0, 1.0) : 0.5;
-                wabc = vec3(1.0 - t, t, 0.0);
-            }
-            const vec2 wcd = vec2((1.0 - v) * iw.z, v * iw.w);
-            const float tcd = wcd.y / (wcd.x + wcd.y);
-            vec4 w0, w1;
-            thick_weights(cls, wabc, tcd, w0, w1);
-            const vec2 params = c1 ? wabc.xy : c2 ? vec2(wabc.y, tcd) : c3 ? vec2(wabc.y, 0.0) : vec2(0.0);
+            vec3 wabc;
+            float tcd, u;
+            thick_parameters(cls, perm, cr, ra, rb, rc, rd, wabc, tcd, u);
+            const vec2 params = cls == 1u   ? wabc.xy
+                                : cls == 2u ? vec2(wabc.y, tcd)
+                                : cls == 3u ? vec2(wabc.y, 0.0)
+                                            : vec2(0.0);
             vec3 X0 = vec3(0.0), dX = vec3(0.0);
             float s0 = 0.0, s1 = 0.0;
 #if PT_WRITE_THICK != 2
-            thick_segment(w0, w1, A, B, C, D, Sp, (MUTANT & 2u) != 0u, X0, dX, s0, s1);
+            const vec4 qa = pick(Q[0], Q[1], Q[2], Q[3], perm.x), qb = pick(Q[0], Q[1], Q[2], Q[3], perm.y);
+            const vec4 qc = pick(Q[0], Q[1], Q[2], Q[3], perm.z), qd = pick(Q[0], Q[1], Q[2], Q[3], perm.w);
+            vec4 w0, w1;
+            thick_weights(cls, wabc, tcd, w0, w1);
+            thick_segment(w0, w1, qa.xyz, qb.xyz, qc.xyz, qd.xyz, vec4(qa.w, qb.w, qc.w, qd.w), (MUTANT & 2u) != 0u,
+                          X0, dX, s0, s1);
 #endif
             // The thickness; 0 in the silhouette draw's classification,
             // whose record gather rebuilds the thick segment from the
@@ -304,7 +341,8 @@ void main() {
             // of the projection of its front end that the record gather
             // computes (draw_records.frag), and a sliver's test is a
             // threshold of two sub-pixel steps.
-            sliver = SLIVER_FANS && sliver_fan(cls, c2 ? pa + u * ab : pd, pa, pb, pc, pd);
+            const vec2 pa = ra.xy, pb = rb.xy, pc = rc.xy, pd = rd.xy;
+            sliver = SLIVER_FANS && sliver_fan(cls, cls == 2u ? pa + u * (pb - pa) : pd, pa, pb, pc, pd);
             regions = screen_regions(pa, pb, pc, pd);
 #endif
         }
