@@ -100,15 +100,19 @@ bool ray_tet_interval(const std::vector<glm::dvec3>& positions, const Tet& tet, 
     return true;
 }
 
-TetBvh TetBvh::build(const std::vector<glm::dvec3>& positions, const std::vector<Tet>& tets) {
-    TetBvh bvh;
+namespace {
+
+// The non-degenerate tets' boxes and centroids, counting the skipped ones,
+// and the largest coordinate magnitude of any box.
+std::vector<Prim> make_prims(const std::vector<glm::dvec3>& positions, const std::vector<Tet>& tets,
+                             std::size_t& skipped, double& scale) {
     std::vector<Prim> prims;
     prims.reserve(tets.size());
-    double scale = 0.0;
+    scale = 0.0;
     for (std::size_t i = 0; i < tets.size(); ++i) {
         const Tet& t = tets[i];
         if (tet_degeneracy(positions, t) != Degeneracy::None) {  // the mesh's own test (TetMesh.hpp)
-            ++bvh.skipped_;
+            ++skipped;
             continue;
         }
         Prim p;
@@ -121,6 +125,74 @@ TetBvh TetBvh::build(const std::vector<glm::dvec3>& positions, const std::vector
                           std::abs(p.box.hi.x), std::abs(p.box.hi.y), std::abs(p.box.hi.z)});
         prims.push_back(p);
     }
+    return prims;
+}
+
+// Where a node over prims[begin, end) (bounds `box`, centroid bounds
+// `cbox`) splits: the partition point, or `end` for a leaf. Binned SAH on
+// the centroids' longest axis; the median by index where no spatial split
+// helps (coincident centroids, or all in one bin) and the node is too big
+// for a leaf.
+std::uint32_t split_point(std::vector<Prim>& prims, std::uint32_t begin, std::uint32_t end, const Box& box,
+                          const Box& cbox) {
+    const std::uint32_t count = end - begin;
+    if (count <= kLeafMin) return end;
+    const glm::dvec3 ext = cbox.hi - cbox.lo;
+    const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    if (!(ext[axis] > 0.0)) return count <= kLeafMax ? end : begin + count / 2;  // every centroid coincides
+    const double lo = cbox.lo[axis], inv = double(kBins) / ext[axis];
+    auto bin_of = [&](const Prim& p) {
+        // Clamped in double before the cast (a cast of an out-of-range
+        // double is undefined); NaN cannot occur for validated meshes and
+        // would land in bin 0.
+        const double b = std::min(double(kBins - 1), std::max(0.0, (p.centroid[axis] - lo) * inv));
+        return static_cast<std::uint32_t>(b);
+    };
+    std::array<Box, kBins> bins{};
+    std::array<std::uint32_t, kBins> counts{};
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const std::uint32_t b = bin_of(prims[i]);
+        bins[b].grow(prims[i].box);
+        ++counts[b];
+    }
+    // Right-to-left sweep, then left-to-right: cost of each split plane.
+    std::array<double, kBins> right_cost{};
+    Box acc;
+    std::uint32_t n = 0;
+    for (std::uint32_t b = kBins - 1; b > 0; --b) {
+        acc.grow(bins[b]);
+        n += counts[b];
+        right_cost[b] = acc.half_area() * n;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t best_bin = 0;
+    acc = Box{};
+    n = 0;
+    for (std::uint32_t b = 0; b + 1 < kBins; ++b) {
+        acc.grow(bins[b]);
+        n += counts[b];
+        if (n == 0 || n == count) continue;
+        const double c = acc.half_area() * n + right_cost[b + 1];
+        if (c < best) {
+            best = c;
+            best_bin = b;
+        }
+    }
+    const double leaf_cost = box.half_area() * count;
+    const double split_cost = kTraversalCost * box.half_area() + best;
+    if (count <= kLeafMax && !(split_cost < leaf_cost)) return end;
+    if (std::isinf(best)) return begin + count / 2;  // all in one bin (clustered): median by index
+    auto it = std::partition(prims.begin() + begin, prims.begin() + end,
+                             [&](const Prim& p) { return bin_of(p) <= best_bin; });
+    return static_cast<std::uint32_t>(it - prims.begin());
+}
+
+}  // namespace
+
+TetBvh TetBvh::build(const std::vector<glm::dvec3>& positions, const std::vector<Tet>& tets) {
+    TetBvh bvh;
+    double scale = 0.0;
+    std::vector<Prim> prims = make_prims(positions, tets, bvh.skipped_, scale);
     if (prims.empty()) return bvh;
     // Boxes are padded so the conservative box test can never reject a tet
     // that the exact plane test would accept because of rounding.
@@ -141,83 +213,16 @@ TetBvh TetBvh::build(const std::vector<glm::dvec3>& positions, const std::vector
         TetBvhNode& node = bvh.nodes_[task.node];
         node.lo = box.lo - glm::dvec3(pad);
         node.hi = box.hi + glm::dvec3(pad);
-        const std::uint32_t count = task.end - task.begin;
-        auto make_leaf = [&] {
-            TetBvhNode& leaf = bvh.nodes_[task.node];
-            leaf.first = task.begin;
-            leaf.count = count;
-        };
-        if (count <= kLeafMin) {
-            make_leaf();
+        const std::uint32_t mid = split_point(prims, task.begin, task.end, box, cbox);
+        if (mid == task.end) {
+            node.first = task.begin;
+            node.count = task.end - task.begin;
             continue;
         }
-        const glm::dvec3 ext = cbox.hi - cbox.lo;
-        const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
-        std::uint32_t mid = task.begin;
-        if (!(ext[axis] > 0.0)) {
-            // Every centroid coincides: no spatial split helps.
-            if (count <= kLeafMax) {
-                make_leaf();
-                continue;
-            }
-            mid = task.begin + count / 2;
-        } else {
-            const double lo = cbox.lo[axis], inv = double(kBins) / ext[axis];
-            auto bin_of = [&](const Prim& p) {
-                // Clamped in double before the cast (a cast of an out-of-range
-                // double is undefined); NaN cannot occur for validated meshes
-                // and would land in bin 0.
-                const double b = std::min(double(kBins - 1), std::max(0.0, (p.centroid[axis] - lo) * inv));
-                return static_cast<std::uint32_t>(b);
-            };
-            std::array<Box, kBins> bins{};
-            std::array<std::uint32_t, kBins> counts{};
-            for (std::uint32_t i = task.begin; i < task.end; ++i) {
-                const std::uint32_t b = bin_of(prims[i]);
-                bins[b].grow(prims[i].box);
-                ++counts[b];
-            }
-            // Right-to-left sweep, then left-to-right: cost of each split plane.
-            std::array<double, kBins> right_cost{};
-            Box acc;
-            std::uint32_t n = 0;
-            for (std::uint32_t b = kBins - 1; b > 0; --b) {
-                acc.grow(bins[b]);
-                n += counts[b];
-                right_cost[b] = acc.half_area() * n;
-            }
-            double best = std::numeric_limits<double>::infinity();
-            std::uint32_t best_bin = 0;
-            acc = Box{};
-            n = 0;
-            for (std::uint32_t b = 0; b + 1 < kBins; ++b) {
-                acc.grow(bins[b]);
-                n += counts[b];
-                if (n == 0 || n == count) continue;
-                const double c = acc.half_area() * n + right_cost[b + 1];
-                if (c < best) {
-                    best = c;
-                    best_bin = b;
-                }
-            }
-            const double leaf_cost = box.half_area() * count;
-            const double split_cost = kTraversalCost * box.half_area() + best;
-            if (count <= kLeafMax && !(split_cost < leaf_cost)) {
-                make_leaf();
-                continue;
-            }
-            if (std::isinf(best)) {
-                mid = task.begin + count / 2;  // all in one bin (clustered): median by index
-            } else {
-                auto it = std::partition(prims.begin() + task.begin, prims.begin() + task.end,
-                                         [&](const Prim& p) { return bin_of(p) <= best_bin; });
-                mid = static_cast<std::uint32_t>(it - prims.begin());
-            }
-        }
         const auto left = static_cast<std::uint32_t>(bvh.nodes_.size());
-        bvh.nodes_[task.node].first = left;
-        bvh.nodes_[task.node].count = 0;
-        bvh.nodes_.emplace_back();
+        node.first = left;
+        node.count = 0;
+        bvh.nodes_.emplace_back();  // `node` is not used past here: the vector may move
         bvh.nodes_.emplace_back();
         stack.push_back({left + 1, mid, task.end, task.depth + 1});
         stack.push_back({left, task.begin, mid, task.depth + 1});
