@@ -103,6 +103,39 @@ struct SpecData {
         info.pData = s.values.data();
     }
 };
+
+// One shader stage's create info, with its specialisation constants (none
+// where `spec` has no values).
+VkPipelineShaderStageCreateInfo stage_info(VkShaderStageFlagBits stage, VkShaderModule module,
+                                           const SpecConstants& spec, const SpecData& data) {
+    VkPipelineShaderStageCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage = stage;
+    info.module = module;
+    info.pName = "main";
+    info.pSpecializationInfo = spec.values.empty() ? nullptr : &data.info;
+    return info;
+}
+
+// Every colour attachment writes RGBA; with premultiplied blending,
+// dst = src + (1 - src.a) dst on colour and alpha alike: Porter and Duff's
+// src over dst, for fragments drawn back to front.
+std::vector<VkPipelineColorBlendAttachmentState> color_blends(std::size_t attachments, bool premultiplied) {
+    std::vector<VkPipelineColorBlendAttachmentState> blends(attachments);
+    for (auto& b : blends) {
+        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                           VK_COLOR_COMPONENT_A_BIT;
+        if (premultiplied) {
+            b.blendEnable = VK_TRUE;
+            b.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
+            b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            b.colorBlendOp = VK_BLEND_OP_ADD;
+            b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            b.alphaBlendOp = VK_BLEND_OP_ADD;
+        }
+    }
+    return blends;
+}
 }  // namespace
 
 Result<Pipeline> create_compute_pipeline(Device& device, const std::string& name, VkPipelineLayout layout,
@@ -112,12 +145,8 @@ Result<Pipeline> create_compute_pipeline(Device& device, const std::string& name
     SpecData sd;
     sd.fill(spec);
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    ci.stage = stage_info(VK_SHADER_STAGE_COMPUTE_BIT, module, spec, sd);
     ci.stage.flags = stage_flags;
-    ci.stage.module = module;
-    ci.stage.pName = "main";
-    ci.stage.pSpecializationInfo = spec.values.empty() ? nullptr : &sd.info;
     ci.layout = layout;
     VkPipeline p = VK_NULL_HANDLE;
     PTVK_VK_TRY(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateComputePipelines");
@@ -130,16 +159,9 @@ Result<Pipeline> create_graphics_pipeline(Device& device, const GraphicsPipeline
     SpecData vsd, fsd;
     vsd.fill(d.vertex_spec);
     fsd.fill(d.fragment_spec);
-    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vs;
-    stages[0].pName = "main";
-    stages[0].pSpecializationInfo = d.vertex_spec.values.empty() ? nullptr : &vsd.info;
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = fs;
-    stages[1].pName = "main";
-    stages[1].pSpecializationInfo = d.fragment_spec.values.empty() ? nullptr : &fsd.info;
+    const VkPipelineShaderStageCreateInfo stages[2] = {
+        stage_info(VK_SHADER_STAGE_VERTEX_BIT, vs, d.vertex_spec, vsd),
+        stage_info(VK_SHADER_STAGE_FRAGMENT_BIT, fs, d.fragment_spec, fsd)};
 
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     const VkVertexInputBindingDescription vb{0, d.vertex_stride, VK_VERTEX_INPUT_RATE_VERTEX};
@@ -166,20 +188,8 @@ Result<Pipeline> create_graphics_pipeline(Device& device, const GraphicsPipeline
     ds.depthTestEnable = d.depth_test;
     ds.depthWriteEnable = d.depth_write;
     ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    std::vector<VkPipelineColorBlendAttachmentState> blends(d.color_formats.size());
-    for (auto& b : blends) {
-        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                           VK_COLOR_COMPONENT_A_BIT;
-        if (d.premultiplied_blend) {
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.colorBlendOp = VK_BLEND_OP_ADD;
-            b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.alphaBlendOp = VK_BLEND_OP_ADD;
-        }
-    }
+    const std::vector<VkPipelineColorBlendAttachmentState> blends =
+        color_blends(d.color_formats.size(), d.premultiplied_blend);
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     cb.attachmentCount = static_cast<std::uint32_t>(blends.size());
     cb.pAttachments = blends.data();
