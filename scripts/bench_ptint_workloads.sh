@@ -65,7 +65,7 @@ print(f"{w}: {j['mesh']['source']} {tets} tets, {j['size'][0]}x{j['size'][1]}, {
       f"device {j['device']['name']}")
 print(f"  ms/frame {total:.1f} = classify {mean('classify_submit'):.1f} + readback {mean('readback'):.1f} + "
       f"sort {mean('sort'):.1f} + upload {mean('upload'):.1f} + draw {mean('draw_submit'):.1f}"
-      + (f" (of which the draw records' gather {mean('gather_gpu'):.1f})" if mean('gather_gpu') > 0 else "") + "   "
+      + (f"; the draw records' gather {mean('gather_gpu'):.1f} runs with the upload" if mean('gather_gpu') > 0 else "") + "   "
       f"({tets / total / 1e3:.2f} M tets/s; frames {min(f['ms']['total'] for f in frames):.0f}.."
       f"{max(f['ms']['total'] for f in frames):.0f} ms)")
 print(f"  coverage {100 * covs[-1]:.1f}% (orbit frames 1/6/12: {'/'.join(f'{100 * c:.1f}' for c in covs)}%, "

@@ -41,8 +41,8 @@ struct PtRenderer::Impl {
     Scene scene;
     PassContext ctx;
     std::unique_ptr<vk::CommandPool> pool;
-    vk::Fence fence;
-    VkCommandBuffer cmd_classify = VK_NULL_HANDLE, cmd_draw = VK_NULL_HANDLE;
+    vk::Fence fence, fence_gather;
+    VkCommandBuffer cmd_classify = VK_NULL_HANDLE, cmd_gather = VK_NULL_HANDLE, cmd_draw = VK_NULL_HANDLE;
     std::unique_ptr<vk::TimestampQueries> queries;
 
     std::optional<SceneInputs> inputs;
@@ -68,7 +68,10 @@ struct PtRenderer::Impl {
     Result<void> create_descriptors();
     Result<void> create_pipelines();
     Result<void> build(const TetMesh& mesh, const GltfScene* context);
-    void record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline, std::uint32_t visible);
+    Result<VkPipeline> fan_pipeline_for(const CameraState& cam, FrameStats& st);
+    void submit_gather(std::uint32_t visible);
+    Result<void> draw(VkPipeline fan_pipeline, FrameStats& st);
+    void record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline);
 };
 
 // The classification grid, the texel-buffer and storage-buffer sizes and
@@ -197,6 +200,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     pool = std::make_unique<vk::CommandPool>(std::move(p));
     ctx.pool = pool.get();
     PTVK_TRY(fence, vk::create_fence(ctx.dev()));
+    PTVK_TRY(fence_gather, vk::create_fence(ctx.dev()));
     PTVK_CHECK_OK(create_passes(mesh, context));
     PTVK_CHECK_OK(create_descriptors());
     PTVK_CHECK_OK(create_pipelines());
@@ -205,6 +209,7 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
     // needs it gets it on its first frame).
     if (fans->reads_psi_table(fans->tf_variant_bits(*inputs))) PTVK_CHECK_OK(inputs->need_psi_table(ctx, *set));
     PTVK_TRY(cmd_classify, pool->allocate());
+    PTVK_TRY(cmd_gather, pool->allocate());
     PTVK_TRY(cmd_draw, pool->allocate());
     PTVK_TRY(auto q, vk::TimestampQueries::create(ctx.dev(), 6));
     queries = std::make_unique<vk::TimestampQueries>(std::move(q));
@@ -213,12 +218,48 @@ Result<void> PtRenderer::Impl::build(const TetMesh& mesh, const GltfScene* conte
 
 // ------------------------------------------------------------------ frame
 
-void PtRenderer::Impl::record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline, std::uint32_t visible) {
-    if (records) {
-        queries->write(cmd, 4, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-        records->record(cmd, shared_set, visible);
-        queries->write(cmd, 5, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-    }
+// The silhouette's draw records, gathered in the order the sort wrote, in a
+// submission of their own: the CPU writes the index stream meanwhile
+// (SortStage::draw_list). Its fence is waited on after the draw's.
+void PtRenderer::Impl::submit_gather(std::uint32_t visible) {
+    VkCommandBuffer cmd = cmd_gather;
+    PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    vk::begin_commands(cmd);
+    queries->reset(cmd, 4, 2);
+    queries->write(cmd, 4, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+    records->record(cmd, shared_set, visible);
+    queries->write(cmd, 5, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+    vk::end_commands(cmd);
+    vk::submit(ctx.dev(), cmd, fence_gather);
+}
+
+// The fan pipeline of the frame's classes and camera. Before the gather's
+// submission: the psi table, where a new TF first needs it, changes the
+// set, and no command that uses it may be pending (the last frame's are
+// done, submit_and_wait).
+Result<VkPipeline> PtRenderer::Impl::fan_pipeline_for(const CameraState& cam, FrameStats& st) {
+    const std::uint32_t variant = fans->frame_variant(cam, st.per_class[5], *inputs);
+    PTVK_TRY(VkPipeline fan_pipeline, fans->pipeline_for(ctx, variant));
+    if (fans->reads_psi_table(variant)) PTVK_CHECK_OK(inputs->need_psi_table(ctx, *set));
+    st.draw_variant = fans->variant_name(variant);
+    return fan_pipeline;
+}
+
+// The frame's draw list, then its draw submission.
+Result<void> PtRenderer::Impl::draw(VkPipeline fan_pipeline, FrameStats& st) {
+    PTVK_TRY(last_list, sort->draw_list(ctx, st));
+    VkCommandBuffer cmd = cmd_draw;
+    PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    vk::begin_commands(cmd);
+    queries->reset(cmd, 2, 2);
+    record_draw(cmd, fan_pipeline);
+    vk::end_commands(cmd);
+    st.draw_submit_ms = vk::submit_and_wait(ctx.dev(), cmd, fence);
+    PTVK_TRY(st.draw_ms, queries->elapsed_ms(2, 3));
+    return success();
+}
+
+void PtRenderer::Impl::record_draw(VkCommandBuffer cmd, VkPipeline fan_pipeline) {
     vk::image_barrier(cmd, target->image().handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -259,23 +300,16 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     // A frame that fails here leaves no list behind whose buffers the sort
     // may have replaced (the raster baseline redraws the last list).
     m.last_list = {};
-    PTVK_TRY(m.last_list, m.sort->run(m.ctx, *m.classify, classified, st, f));
+    PTVK_CHECK_OK(m.sort->sort(m.ctx, *m.classify, classified, st, f));
     m.inputs->write_frame(f);
-    const std::uint32_t variant = m.fans->frame_variant(cam, st.per_class[5], *m.inputs);
-    PTVK_TRY(VkPipeline fan_pipeline, m.fans->pipeline_for(m.ctx, variant));
-    // Last frame's commands are done (submit_and_wait): the set may change.
-    if (m.fans->reads_psi_table(variant)) PTVK_CHECK_OK(m.inputs->need_psi_table(m.ctx, *m.set));
-    st.draw_variant = m.fans->variant_name(variant);
+    PTVK_TRY(VkPipeline fan_pipeline, m.fan_pipeline_for(cam, st));
 
-    // ---- last submit: the opaque context, then the fans.
-    cmd = m.cmd_draw;
-    PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-    vk::begin_commands(cmd);
-    m.queries->reset(cmd);
-    m.record_draw(cmd, fan_pipeline, st.visible);
-    vk::end_commands(cmd);
-    st.draw_submit_ms = vk::submit_and_wait(m.ctx.dev(), cmd, m.fence);
-    PTVK_TRY(st.draw_ms, m.queries->elapsed_ms(2, 3));
+    // ---- submit 2 (the silhouette draw): the draw records' gather, while
+    // the CPU writes the draw list; last: the opaque context, then the fans.
+    if (m.records) m.submit_gather(st.visible);
+    const Result<void> drawn = m.draw(fan_pipeline, st);
+    if (m.records) vk::wait_fence(m.ctx.dev(), m.fence_gather);
+    PTVK_CHECK_OK(drawn);
     if (m.records) {
         PTVK_TRY(st.gather_ms, m.queries->elapsed_ms(4, 5));
     }

@@ -30,9 +30,9 @@ struct FrameStats {
     double classify_submit_ms = 0;  // CPU clock: classify + key readback submit and wait
     double readback_ms = 0;   // CPU: copying keys out of mapped memory
     double sort_ms = 0;
-    double upload_ms = 0;     // CPU: writing the order into the mapped buffer
+    double upload_ms = 0;     // CPU: writing the order and the draw list (index stream or commands) into mapped memory
     double draw_ms = 0;       // GPU timestamps around the fan draw
-    double draw_submit_ms = 0;  // CPU clock: draw submit and wait (the draw records' gather included)
+    double draw_submit_ms = 0;  // CPU clock: draw submit and wait (the draw records' gather runs before, with the upload)
     double gather_ms = 0;     // GPU timestamps around the silhouette's draw-record gather (0 in other draws)
     double total_ms = 0;      // CPU wall clock of the whole frame
     std::uint32_t visible = 0;

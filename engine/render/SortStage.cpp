@@ -131,22 +131,34 @@ void SortStage::record_copies(VkCommandBuffer cmd, const ClassifyPass& classify,
                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-Result<FanDrawList> SortStage::run(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
-                                   FrameStats& st, shared::PtFrame& f) {
-    FanDrawList list;
+Result<void> SortStage::sort(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                              FrameStats& st, shared::PtFrame& f) {
+    pending_ = {};
+    cpu_list_pending_ = false;
     if (count == 0) {
         // Every tet left out: nothing to sort or draw.
         st.sorter = std::string(sorter_->name());
         st.per_class = {};
-        list.indexed = indexed_;
-        list.index_stream = index_stream_;
+        pending_.indexed = indexed_;
+        pending_.index_stream = index_stream_;
     } else if (gpu_sorter_) {
-        PTVK_TRY(list, run_on_device(ctx, classify, count, st));
+        PTVK_TRY(pending_, run_on_device(ctx, classify, count, st));
     } else {
-        PTVK_TRY(list, run_on_cpu(ctx, classify, count, st));
+        PTVK_CHECK_OK(sort_on_cpu(ctx, classify, count, st));
+        cpu_list_pending_ = true;
     }
     st.per_class[sh::PT_COUNTER_TRANSPARENT] += ctx.tet_count - count;
     f.visible_count = st.visible;
+    return success();
+}
+
+Result<FanDrawList> SortStage::draw_list(const PassContext& ctx, FrameStats& st) {
+    if (!cpu_list_pending_) return pending_;
+    cpu_list_pending_ = false;
+    const auto t0 = Clock::now();
+    FanDrawList list;
+    PTVK_TRY(list, write_cpu_list(ctx, st));
+    st.upload_ms += ms_since(t0);
     return list;
 }
 
@@ -209,10 +221,9 @@ Result<FanDrawList> SortStage::run_on_device(const PassContext& ctx, const Class
     return list;
 }
 
-// Read the keys back, sort, write the order and the draw commands (or the
-// index stream) into mapped memory.
-Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
-                                          FrameStats& st) {
+// Read the keys back, sort, and write the order into mapped memory.
+Result<void> SortStage::sort_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                                    FrameStats& st) {
     auto t0 = Clock::now();
     const float* keys = read_keys(classify, count);
     st.key_readback = mapped_ ? "mapped" : "copied";
@@ -240,6 +251,17 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
     st.sorter = std::string(sorter_->name());
     st.visible = static_cast<std::uint32_t>(order_host_.size());
     t0 = Clock::now();
+    // The pulled draw reads the order, and so does the silhouette's gather
+    // of its draw records, which may start before the index stream is
+    // written (PtRenderer).
+    if ((!indexed_ || order_view_) && !order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
+    st.upload_ms = ms_since(t0);
+    return success();
+}
+
+// The draw commands (pulled draw) or the index stream (indexed draws) of
+// the sorted order, into mapped memory.
+Result<FanDrawList> SortStage::write_cpu_list(const PassContext& ctx, FrameStats& st) {
     FanDrawList list;
     if (indexed_) {
         // The frame's triangles (or outlines) in draw order (FanIndexStream.hpp).
@@ -260,14 +282,10 @@ Result<FanDrawList> SortStage::run_on_cpu(const PassContext& ctx, const Classify
         }
         list.index_stream = index_stream_;
         index_stream_.flush();
-        // The silhouette's draw records are gathered in this order.
-        if (order_view_ && !order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
     } else {
-        if (!order_host_.empty()) order_.write(order_host_.data(), order_host_.size() * 4);
         list.commands = commands_;
         list.draws = write_fan_commands(st.visible);
     }
-    st.upload_ms = ms_since(t0);
     return list;
 }
 

@@ -69,21 +69,27 @@ public:
     // In the classification's submission: copies the keys (and case words)
     // of device tets 0 .. count-1 where the sort reads them.
     void record_copies(VkCommandBuffer cmd, const ClassifyPass& classify, std::uint32_t count) const;
-    // After that submission: sorts those `count` tets, fills `st` (sort
-    // times, classes, the visible count, the sorter's name) and
-    // `f.visible_count`, and returns what the fan draw reads. The tets past
-    // `count` were left out before the classification (transparent): they
-    // are counted as such.
-    Result<FanDrawList> run(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count, FrameStats& st,
-                            shared::PtFrame& f);
+    // After that submission: sorts those `count` tets, writes the order
+    // where the device reads it, and fills `st` (sort times, classes, the
+    // visible count, the sorter's name) and `f.visible_count`. The tets
+    // past `count` were left out before the classification (transparent):
+    // they are counted as such.
+    Result<void> sort(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count, FrameStats& st,
+                      shared::PtFrame& f);
+    // Then what the fan draw reads. A CPU sort writes it here (the index
+    // stream or the indirect commands, into st.upload_ms), which may run
+    // while the device gathers the silhouette's draw records in the order
+    // sort() wrote: it writes nothing that the gather reads.
+    Result<FanDrawList> draw_list(const PassContext& ctx, FrameStats& st);
     Sorter& sorter() { return *sorter_; }
 
 private:
     SortStage() = default;
     Result<FanDrawList> run_on_device(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
                                       FrameStats& st);
-    Result<FanDrawList> run_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
-                                   FrameStats& st);
+    Result<void> sort_on_cpu(const PassContext& ctx, const ClassifyPass& classify, std::uint32_t count,
+                             FrameStats& st);
+    Result<FanDrawList> write_cpu_list(const PassContext& ctx, FrameStats& st);
     const float* read_keys(const ClassifyPass& classify, std::uint32_t count);
     Result<std::uint32_t> write_region_indices(const PassContext& ctx, FanDrawList& list);
     std::uint32_t write_fan_commands(std::uint32_t visible);
@@ -102,6 +108,8 @@ private:
     std::span<const Tet> tets_;
     std::unique_ptr<ScreenRegions> regions_;  // the silhouette draw's
     std::uint32_t slivers_ = 0;               // this frame's sliver fans (silhouette)
+    FanDrawList pending_;                     // sort()'s list for draw_list(), but a CPU sort's
+    bool cpu_list_pending_ = false;           // draw_list() writes the CPU sort's list
     std::vector<float> keys_host_;                // copied keys, or a mapped image's gathered rows
     std::vector<std::uint32_t> order_host_, case_host_;  // case_host_ likewise for the case words
     const std::uint32_t* frame_words_ = nullptr;  // this frame's case words by tet id (either of the above)

@@ -46,14 +46,18 @@ void begin_commands(VkCommandBuffer cmd) {
 
 void end_commands(VkCommandBuffer cmd) { PTVK_VK_CHECK(vkEndCommandBuffer(cmd)); }
 
-double submit_and_wait(Device& device, VkCommandBuffer cmd, VkFence fence) {
-    const auto t0 = Clock::now();
+void submit(Device& device, VkCommandBuffer cmd, VkFence fence) {
     VkCommandBufferSubmitInfo ci{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     ci.commandBuffer = cmd;
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &ci;
     PTVK_VK_CHECK(vkQueueSubmit2(device.queue(), 1, &si, fence));
+}
+
+double submit_and_wait(Device& device, VkCommandBuffer cmd, VkFence fence) {
+    const auto t0 = Clock::now();
+    submit(device, cmd, fence);
     wait_fence(device, fence);
     return ms_since(t0);
 }

@@ -33,5 +33,7 @@ void begin_commands(VkCommandBuffer cmd);
 void end_commands(VkCommandBuffer cmd);
 // Submits and waits on `fence`; returns wall-clock milliseconds.
 double submit_and_wait(Device& device, VkCommandBuffer cmd, VkFence fence);
+// Submits without waiting: `fence` signals when `cmd` is done (wait_fence).
+void submit(Device& device, VkCommandBuffer cmd, VkFence fence);
 
 }  // namespace ptvk::vk

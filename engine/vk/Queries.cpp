@@ -19,6 +19,10 @@ Result<TimestampQueries> TimestampQueries::create(Device& device, std::uint32_t 
 
 void TimestampQueries::reset(VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool_, 0, count_); }
 
+void TimestampQueries::reset(VkCommandBuffer cmd, std::uint32_t first, std::uint32_t count) {
+    vkCmdResetQueryPool(cmd, pool_, first, count);
+}
+
 void TimestampQueries::write(VkCommandBuffer cmd, std::uint32_t index, VkPipelineStageFlags2 stage) {
     vkCmdWriteTimestamp2(cmd, stage, pool_, index);
 }

@@ -17,6 +17,8 @@ class TimestampQueries {
 public:
     static Result<TimestampQueries> create(Device& device, std::uint32_t count);
     void reset(VkCommandBuffer cmd);
+    // Queries first .. first + count - 1 only.
+    void reset(VkCommandBuffer cmd, std::uint32_t first, std::uint32_t count);
     void write(VkCommandBuffer cmd, std::uint32_t index, VkPipelineStageFlags2 stage);
     // Milliseconds between query `from` and query `to` (after the submit
     // completed).
