@@ -153,6 +153,7 @@ set(PTVK_GPU_SOURCES
 
 # ptvk_app: the commands (engine/app without main.cpp)
 set(PTVK_APP_SOURCES
+    engine/app/AbCommand.cpp
     engine/app/BenchCommand.cpp
     engine/app/Cli.cpp
     engine/app/ExploreCommand.cpp

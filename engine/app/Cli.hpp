@@ -45,6 +45,7 @@ int cmd_devices(int argc, char** argv);
 int cmd_reference(int argc, char** argv);
 int cmd_diff(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
+int cmd_ab(int argc, char** argv);
 int cmd_stress(int argc, char** argv);
 // The windowed explorer (ExploreCommand.cpp) and its key list for --help.
 int cmd_explore(int argc, char** argv);

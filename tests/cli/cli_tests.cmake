@@ -7,7 +7,7 @@ set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes)
 # sync-validation run selects -L vulkan), whether or not the run gets there.
 function(ptvk_cli_labels out command)
   set(labels cli ${ARGN})
-  if(command MATCHES "^(render|bench|stress|explore|devices)$")
+  if(command MATCHES "^(render|bench|ab|stress|explore|devices)$")
     list(APPEND labels vulkan)
   endif()
   set(${out} "${labels}" PARENT_SCOPE)
@@ -49,6 +49,24 @@ ptvk_cli(render_exodus ok "wrote .*exodus.png" render ${CMAKE_CURRENT_SOURCE_DIR
          --validate -o ${CMAKE_CURRENT_BINARY_DIR}/exodus.png)
 ptvk_cli(info_exodus_time_step fail "time step 5 was asked for, but the file has 2 \\(0\\.\\.1\\)" info ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/exodus_mixed.json --set mesh.time_step=5)
 ptvk_cli(info_bad_mesh_file fail "bad_index.off:[0-9]+:" info ${CMAKE_CURRENT_SOURCE_DIR}/data/off/bad_index.off)
+# ptvk ab: two variants of one scene, frame by frame in one run. A variant
+# that changes the image must show a difference (a tool that rendered A
+# twice would not); one that leaves it alone (screen regions are exact)
+# must show the same image (one that mixed the pairs' cameras would not).
+set(AB_SMALL --set image.width=64 --set image.height=64 --set camera.orbit.frames=3 --set camera.orbit.degrees=90
+    --frames 3 --validate)
+ptvk_cli(ab_colouring_differs ok "last frame: max abs difference [0-9]" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
+         --b render.colouring=average ${AB_SMALL})
+ptvk_cli(ab_regions_same_image ok "last frame: the same image bit for bit" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
+         --b render.screen_regions=false ${AB_SMALL})
+ptvk_cli(ab_pairs_counted ok "B - A per pair: median [-+][0-9.]+ ms.* of 2$" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
+         --b render.sort=bucket:8 ${AB_SMALL})
+ptvk_cli(ab_needs_b fail "ab needs at least one --b" ab ${CMAKE_SOURCE_DIR}/scenes/default.json)
+ptvk_cli(ab_b_without_value fail "--b needs key.path=value" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b render.sort)
+ptvk_cli(ab_b_mesh fail "the variants share A's mesh" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b mesh.generator.cells=[4,4,4])
+ptvk_cli(ab_b_unknown_key fail "default.json: \\$\\.render\\.nosuch: unknown key" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
+         --b render.nosuch=1)
+ptvk_cli(ab_bad_frames fail "--frames needs an integer from 2" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b render.colouring=average --frames 1)
 ptvk_cli(render_default_small ok "wrote .*default_small.png" render ${CMAKE_SOURCE_DIR}/scenes/default.json
          --set image.width=96 --set image.height=96 -o ${CMAKE_CURRENT_BINARY_DIR}/default_small.png --validate)
 # RGBA16F is never silently wrong: the default scene (depth complexity ~40)

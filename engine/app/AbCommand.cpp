@@ -1,0 +1,168 @@
+// `ptvk ab SCENE.json --b key=value [--b ...] [--frames N] [-o ab.json]`:
+// the scene (variant A) against the same scene with the --b overrides
+// (variant B), both renderers on one device, frame by frame. Each pair
+// renders one camera with both, in alternating order (A B, B A, ...), so
+// that the order inside a pair cancels out.
+//
+// Why: this project's machine drifts by 10-15% over seconds, so separate
+// runs (even alternated, scripts/ab_rounds.sh) cannot see a gain of a few
+// percent. Inside one run, the two frames of a pair are a second apart and
+// the drift falls on both. Prints each variant's median frame and stages,
+// the median and range of the per-pair difference, and whether the last
+// frames' images are the same. Figures are printed, never asserted.
+#include "app/Cli.hpp"
+#include "core/TextReader.hpp"
+#include "run/RenderSetup.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace ptvk::app {
+
+namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One variant's frames, the first pair excluded.
+struct VariantFrames {
+    std::vector<double> total, classify, cpu, draw;
+    void add(const FrameStats& st) {
+        total.push_back(st.total_ms);
+        classify.push_back(st.classify_submit_ms);
+        cpu.push_back(st.readback_ms + st.sort_ms + st.upload_ms);
+        draw.push_back(st.draw_submit_ms);
+    }
+    nlohmann::json medians() const {
+        return {{"total", median(total)}, {"classify_submit", median(classify)},
+                {"readback_sort_upload", median(cpu)}, {"draw_submit", median(draw)}};
+    }
+};
+
+// The --b overrides: key=value each, and none of the mesh (B renders A's
+// mesh, loaded once, so that both have one origin and one upload).
+Result<std::vector<std::string>> variant_overrides(const CommonArgs& a) {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : a.extra) {
+        if (key != "--b") continue;
+        const auto eq = value.find('=');
+        if (eq == std::string::npos || eq == 0)
+            return Error{"--b needs key.path=value (a scene override for variant B), got '" + value + "'"};
+        if (value.rfind("mesh", 0) == 0)
+            return Error{"--b " + value + ": the variants share A's mesh; compare meshes with two runs instead"};
+        out.push_back(value);
+    }
+    if (out.empty()) return Error{"ab needs at least one --b key.path=value: what variant B changes"};
+    return out;
+}
+
+// The largest absolute difference of two premultiplied linear images, or
+// NaN where their sizes differ.
+double max_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return std::nan("");
+    double most = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) most = std::max(most, double(std::abs(a[i] - b[i])));
+    return most;
+}
+
+void print_variant(const char* label, const VariantFrames& v, std::size_t tets) {
+    const auto [lo, hi] = std::minmax_element(v.total.begin(), v.total.end());
+    const double m = median(v.total);
+    std::printf("%-3s %9.1f (%.1f..%.1f) %10.1f %13.1f %9.1f %10.2f\n", label, m, *lo, *hi, median(v.classify),
+                median(v.cpu), median(v.draw), double(tets) / (m * 1e3));
+}
+
+Result<int> run_ab(const CommonArgs& a) {
+    PTVK_TRY(const std::vector<std::string> b_sets, variant_overrides(a));
+    const auto frames_arg = parse_int(extra_value(a, "--frames", "12"));
+    if (!frames_arg || *frames_arg < 2 || *frames_arg > 100000)
+        return Error{"--frames needs an integer from 2 to 100000 (the first pair is excluded), got '" +
+                     extra_value(a, "--frames") + "'"};
+    const auto n = static_cast<std::uint32_t>(*frames_arg);
+    const SceneLoadOptions opts_a = scene_options(a);
+    SceneLoadOptions opts_b = opts_a;
+    opts_b.overrides.insert(opts_b.overrides.end(), b_sets.begin(), b_sets.end());
+    PTVK_TRY(auto setup_a, RenderSetup::load(a.positional[0], opts_a, device_options(a)));
+    PTVK_TRY(Scene scene_b, load_scene(a.positional[0], opts_b));
+    PTVK_TRY(auto setup_b, RenderSetup::create_on(setup_a->device(), std::move(scene_b), setup_a->mesh()));
+
+    VariantFrames va, vb;
+    nlohmann::json pairs = nlohmann::json::array();
+    std::vector<double> diff;
+    for (std::uint32_t f = 0; f < n; ++f) {
+        FrameStats sa, sb;
+        const CameraState cam_a = setup_a->frame_camera(f, n), cam_b = setup_b->frame_camera(f, n);
+        if (f % 2 == 0) {
+            PTVK_TRY(sa, setup_a->renderer().render(cam_a));
+            PTVK_TRY(sb, setup_b->renderer().render(cam_b));
+        } else {
+            PTVK_TRY(sb, setup_b->renderer().render(cam_b));
+            PTVK_TRY(sa, setup_a->renderer().render(cam_a));
+        }
+        if (f == 0) continue;  // shader compilation, first touches
+        va.add(sa);
+        vb.add(sb);
+        diff.push_back(sb.total_ms - sa.total_ms);
+        pairs.push_back({{"frame", f}, {"a_ms", sa.total_ms}, {"b_ms", sb.total_ms}, {"b_first", f % 2 == 1}});
+    }
+    PTVK_TRY(const std::vector<float> image_a, setup_a->renderer().read_image());
+    PTVK_TRY(const std::vector<float> image_b, setup_b->renderer().read_image());
+    const double image_diff = max_abs_difference(image_a, image_b);
+
+    if (!a.quiet) {
+        const vk::Device& device = setup_a->device();
+        const std::size_t tets = setup_a->mesh().tet_count();
+        std::printf("device: %s (%s)\n", device.info().name.c_str(), device.info().driver_info.c_str());
+        std::printf("A: %s\nB: A with", a.positional[0].c_str());
+        for (const auto& s : b_sets) std::printf(" %s", s.c_str());
+        std::printf("\n%u pairs (the first of %u excluded), each at one camera, in alternating order\n", n - 1, n);
+        std::printf("    frame ms median (range)   classify   sort+upload      draw   M tets/s\n");
+        print_variant("A", va, tets);
+        print_variant("B", vb, tets);
+        const auto [lo, hi] = std::minmax_element(diff.begin(), diff.end());
+        double mean = 0.0;
+        for (double d : diff) mean += d / double(diff.size());
+        const auto b_faster = std::count_if(diff.begin(), diff.end(), [](double d) { return d < 0.0; });
+        std::printf("B - A per pair: median %+.1f ms, mean %+.1f, range [%+.1f, %+.1f]; B faster in %td of %zu\n",
+                    median(diff), mean, *lo, *hi, b_faster, diff.size());
+        if (std::isnan(image_diff))
+            std::printf("last frame: the images differ in size\n");
+        else if (image_diff == 0.0)
+            std::printf("last frame: the same image bit for bit\n");
+        else
+            std::printf("last frame: max abs difference %.3g (linear premultiplied RGBA)\n", image_diff);
+    }
+    if (!a.output.empty()) {
+        nlohmann::json j = {{"scene", a.positional[0]},
+                            {"b_overrides", b_sets},
+                            {"a", va.medians()},
+                            {"b", vb.medians()},
+                            {"pairs", pairs},
+                            {"median_b_minus_a_ms", median(diff)},
+                            {"last_frame_max_abs_difference", std::isnan(image_diff) ? nlohmann::json() : nlohmann::json(image_diff)}};
+        std::ofstream out(a.output);
+        out << j.dump(2) << "\n";
+        if (!out) return Error::in_file(a.output, "cannot write the A/B report");
+    }
+    PTVK_CHECK_OK(setup_a->check_validation());
+    return 0;
+}
+
+}  // namespace
+
+int cmd_ab(int argc, char** argv) {
+    return run_subcommand("ab", argc, argv, {"--b", "--frames"}, {}, 1,
+                          "usage: ptvk ab SCENE.json --b key.path=value [--b ...] [--frames N] [-o ab.json] "
+                          "[--set k=v] [--validate]\n",
+                          run_ab);
+}
+
+}  // namespace ptvk::app
