@@ -17,7 +17,7 @@ const char* k_usage =
     "  devices                     list the Vulkan devices\n"
     "  reference SCENE.json [-o ref.exr] [--supersample N]   exact CPU ray integration (cached)\n"
     "  bench SCENE.json [-o DIR]   the scene's sweep: ms per stage, tets/s, B/tet, error vs the exact reference\n"
-    "  ab SCENE.json --b k=v [--b ...] [--frames N]   the scene against it with the --b overrides, frame by frame in one run\n"
+    "  ab SCENE.json --b k=v [--b ...] [--frames N] [-o ab.json]   the scene against it with the --b overrides, frame by frame in one run\n"
     "  stress [--filter TEXT] [-o results.json]   numerical stability suite: PT vs the exact reference on extreme cases\n"
     "  diff A.exr B.exr [--false-colour err.png]   RMSE, PSNR, max/mean abs error, pixels above 1/255\n"
     "  explore SCENE.json          the scene in a window: orbit, zoom, pan, keys below (ptvk explore --help)\n"

@@ -61,10 +61,12 @@ ptvk_cli(ab_regions_same_image ok "last frame: the same image bit for bit" ab ${
          --b render.screen_regions=false ${AB_SMALL})
 ptvk_cli(ab_pairs_counted ok "B - A per pair: median [-+][0-9.]+ ms.* of 2$" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
          --b render.sort=bucket:8 ${AB_SMALL})
+ptvk_cli(ab_json ok "wrote .*ab_report.json" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b render.sort=bucket:8
+         ${AB_SMALL} -o ${CMAKE_CURRENT_BINARY_DIR}/ab_report.json)
 ptvk_cli(ab_needs_b fail "ab needs at least one --b" ab ${CMAKE_SOURCE_DIR}/scenes/default.json)
 ptvk_cli(ab_b_without_value fail "--b needs key.path=value" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b render.sort)
 ptvk_cli(ab_b_mesh fail "the variants share A's mesh" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b mesh.generator.cells=[4,4,4])
-ptvk_cli(ab_b_unknown_key fail "default.json: \\$\\.render\\.nosuch: unknown key" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
+ptvk_cli(ab_b_unknown_key fail "variant B \\(--b\\): .*default.json: \\$\\.render\\.nosuch: unknown key" ab ${CMAKE_SOURCE_DIR}/scenes/default.json
          --b render.nosuch=1)
 ptvk_cli(ab_bad_frames fail "--frames needs an integer from 2" ab ${CMAKE_SOURCE_DIR}/scenes/default.json --b render.colouring=average --frames 1)
 ptvk_cli(render_default_small ok "wrote .*default_small.png" render ${CMAKE_SOURCE_DIR}/scenes/default.json
