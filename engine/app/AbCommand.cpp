@@ -12,6 +12,7 @@
 // frames' images are the same. Figures are printed, never asserted.
 #include "app/Cli.hpp"
 #include "core/TextReader.hpp"
+#include "metrics/ImageMetrics.hpp"
 #include "run/RenderSetup.hpp"
 
 #include <nlohmann/json.hpp>
@@ -65,13 +66,17 @@ Result<std::vector<std::string>> variant_overrides(const CommonArgs& a) {
     return out;
 }
 
-// The largest absolute difference of two premultiplied linear images, or
-// NaN where their sizes differ.
-double max_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
-    if (a.size() != b.size()) return std::nan("");
-    double most = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) most = std::max(most, double(std::abs(a[i] - b[i])));
-    return most;
+// The last frames' largest linear channel difference (metrics/ImageMetrics:
+// +inf where either has a non-finite pixel), or NaN where their sizes
+// differ (a --b of the image size).
+Result<double> last_frame_difference(RenderSetup& a, RenderSetup& b) {
+    PTVK_TRY(std::vector<float> pixels_a, a.renderer().read_image());
+    PTVK_TRY(std::vector<float> pixels_b, b.renderer().read_image());
+    const RgbaImage image_a{a.renderer().width(), a.renderer().height(), std::move(pixels_a)};
+    const RgbaImage image_b{b.renderer().width(), b.renderer().height(), std::move(pixels_b)};
+    if (image_a.width != image_b.width || image_a.height != image_b.height) return std::nan("");
+    PTVK_TRY(const MetricsPair m, compare_images(image_a, image_b, a.scene().image.background));
+    return m.linear.max_abs;
 }
 
 // One row under print_table's header: medians, and the frame's range.
@@ -168,9 +173,7 @@ Result<int> run_ab(const CommonArgs& a) {
         diff.push_back(sb.total_ms - sa.total_ms);
         pairs.push_back({{"frame", f}, {"a_ms", sa.total_ms}, {"b_ms", sb.total_ms}, {"b_first", f % 2 == 1}});
     }
-    PTVK_TRY(const std::vector<float> image_a, setup_a->renderer().read_image());
-    PTVK_TRY(const std::vector<float> image_b, setup_b->renderer().read_image());
-    const double image_diff = max_abs_difference(image_a, image_b);
+    PTVK_TRY(const double image_diff, last_frame_difference(*setup_a, *setup_b));
     const PairDifferences d(diff);
     if (!a.quiet) print_table(a, *setup_a, b_sets, n, va, vb, d, image_diff);
     if (!a.output.empty()) {
