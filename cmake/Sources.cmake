@@ -179,6 +179,7 @@ set(PTVK_UNIT_SOURCES
     tests/unit/test_explorer_camera.cpp
     tests/unit/test_fan_index_stream.cpp
     tests/unit/test_fan_paths.cpp
+    tests/unit/test_frame_heap.cpp
     tests/unit/test_screen_regions.cpp
     tests/unit/test_gltf_scene.cpp
     tests/unit/test_golden.cpp

@@ -277,7 +277,8 @@ void main() {
     vec2 p[4];
     const bool behind = project(P, clip, p);
     const vec3 center = 0.25 * (P[0] + P[1] + P[2] + P[3]);
-    const float depth = frame.eye_ortho.w > 0.5 ? view_depth(center) : distance(center, frame.eye_ortho.xyz);
+    const float depth_ortho = view_depth(center), depth_persp = distance(center, frame.eye_ortho.xyz);
+    const float depth = frame_is_ortho() ? depth_ortho : depth_persp;  // a select (pt_frame.glsl)
     if (tet_is_transparent(vec4(S[0], S[1], S[2], S[3]))) {
         slot = PT_COUNTER_TRANSPARENT;
     } else if (behind) {

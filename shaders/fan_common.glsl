@@ -233,7 +233,8 @@ bool near_segment(uint tet, vec3 origin, vec3 dir, out vec3 xf, out vec3 xb, out
 // orthographic z_ndc = P22 z + P32 (glm's zero-to-one matrices).
 float depth_from_ndc(float z_ndc) {
     const mat4 P = frame.proj;
-    return frame.eye_ortho.w > 0.5 ? (P[3][2] - z_ndc) / P[2][2] : P[3][2] / (z_ndc + P[2][2]);
+    const float z_ortho = (P[3][2] - z_ndc) / P[2][2], z_persp = P[3][2] / (z_ndc + P[2][2]);
+    return frame_is_ortho() ? z_ortho : z_persp;  // a select (pt_frame.glsl)
 }
 
 #if PT_SILHOUETTE
@@ -272,15 +273,20 @@ void fan_segment(vec2 ndc, out float sf, out float sb, out float z_front, out fl
         }
     }
     const float lt = 1.0 - li - lj;
-    const bool ortho = frame.eye_ortho.w > 0.5;
-    const float ot = ortho ? lt : lt * v_thick.z, oi = ortho ? li : li * ci.x, oj = ortho ? lj : lj * cj.x;
+    // The weights' h factors, 1 under orthographic projection (a select of
+    // two computed values, pt_frame.glsl; x 1.0 is exact).
+    const bool ortho = frame_is_ortho();
+    const vec3 h_persp = vec3(v_thick.z, ci.x, cj.x);
+    const vec3 h = ortho ? vec3(1.0) : h_persp;
+    const float ot = lt * h.x, oi = li * h.y, oj = lj * h.z;
     // W = gl_FragCoord.w and N = r * W of the fan's fan_segment below (thin
     // corners have r = 1, sb = sf = s and A = 0).
     const float W = ot + oi + oj, N = ot * v_thick_ray.z + oi + oj;
     sf = (ot * v_thick.w + oi * ci.y + oj * cj.y) / W;
     sb = (ot * v_thick_ray.x + oi * ci.y + oj * cj.y) / N;
     dz = abs(ot * v_thick_ray.y) / (W * N);
-    z_front = ortho ? depth_from_ndc(lt * v_thick.z + li * ci.x + lj * cj.x) : 1.0 / W;
+    const float z_ortho = depth_from_ndc(lt * v_thick.z + li * ci.x + lj * cj.x), z_persp = 1.0 / W;
+    z_front = ortho ? z_ortho : z_persp;
 }
 #else
 // The fan's interpolants at this pixel, as the rasteriser interpolated them
@@ -300,7 +306,8 @@ void fan_segment(vec2 ndc, out float sf, out float sb, out float z_front, out fl
     const float inv_rw = 1.0 / (v_ray.w * gl_FragCoord.w);
     sf = v_ray.x;
     sb = v_ray.y * inv_rw * gl_FragCoord.w;  // (sb * r) / r, see fan_vertex.glsl
-    z_front = frame.eye_ortho.w > 0.5 ? depth_from_ndc(gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
+    const float z_ortho = depth_from_ndc(gl_FragCoord.z), z_persp = 1.0 / gl_FragCoord.w;
+    z_front = frame_is_ortho() ? z_ortho : z_persp;  // a select (pt_frame.glsl)
     dz = abs(v_ray.z) * inv_rw;
 }
 #endif
@@ -322,17 +329,14 @@ void main() {
         // transpose.
         const mat3 to_world = transpose(mat3(frame.view));
         const float zn = frame.clip_planes.x;
-        vec3 origin, dir;
-        if (frame.eye_ortho.w > 0.5) {
-            const mat4 P = frame.proj;
-            const vec3 e = vec3((ndc.x - P[3][0]) / P[0][0], (ndc.y - P[3][1]) / P[1][1], -zn);
-            origin = to_world * (e - frame.view[3].xyz);
-            dir = to_world * vec3(0.0, 0.0, -1.0);
-        } else {
-            dir = to_world * ray;
-            origin = frame.eye_ortho.xyz + zn * dir;
-            dir = normalize(dir);
-        }
+        // Both projections' rays, then a select (pt_frame.glsl).
+        const mat4 P = frame.proj;
+        const vec3 e = vec3((ndc.x - P[3][0]) / P[0][0], (ndc.y - P[3][1]) / P[1][1], -zn);
+        const vec3 origin_ortho = to_world * (e - frame.view[3].xyz), dir_ortho = to_world * vec3(0.0, 0.0, -1.0);
+        const vec3 dir_eye = to_world * ray;
+        const vec3 origin_persp = frame.eye_ortho.xyz + zn * dir_eye, dir_persp = normalize(dir_eye);
+        const bool ortho = frame_is_ortho();
+        const vec3 origin = ortho ? origin_ortho : origin_persp, dir = ortho ? dir_ortho : dir_persp;
         vec3 xf, xb;
         if (!near_segment(v_near_tet, origin, dir, xf, xb, sf, sb)) discard;
         l = distance(xb, xf);

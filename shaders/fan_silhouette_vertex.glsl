@@ -56,7 +56,10 @@ layout(std430, set = 0, binding = BIND_CAPTURE) writeonly buffer Capture { vec4 
 #include "near_plane_corner.glsl"
 
 // h of a clip position (fan_silhouette_interface.glsl).
-float corner_h(vec4 clip) { return frame.eye_ortho.w > 0.5 ? clip.z / clip.w : 1.0 / clip.w; }
+float corner_h(vec4 clip) {
+    const float h_ortho = clip.z / clip.w, h_persp = 1.0 / clip.w;
+    return frame_is_ortho() ? h_ortho : h_persp;  // a select (pt_frame.glsl)
+}
 
 void main() {
     const uint id = uint(gl_VertexIndex);

@@ -14,8 +14,9 @@ layout(location = 1) in vec3 v_normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
-    const vec3 to_eye = frame.eye_ortho.w > 0.5 ? vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2])
-                                                : frame.eye_ortho.xyz - v_position;
+    const vec3 to_eye_ortho = vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2]);
+    const vec3 to_eye_persp = frame.eye_ortho.xyz - v_position;
+    const vec3 to_eye = frame_is_ortho() ? to_eye_ortho : to_eye_persp;  // a select (pt_frame.glsl)
     const float n_dot_l = abs(dot(normalize(v_normal), normalize(to_eye)));
     out_color = vec4(material.base_colour.rgb * (0.25 + 0.75 * n_dot_l), 1.0);
 }

@@ -1,0 +1,122 @@
+// Frames that do not grow the heap: lavapipe (Mesa 22.3) inlines the
+// uniform values that a shader's branch condition depends on alone, and
+// compiles such a shader again each time its descriptors are bound, every
+// frame, keeping every copy (shaders/pt_frame.glsl, frame_is_ortho). The
+// classification's depth choice between its two projections was such a
+// branch: 1.1 MB and 2.5 ms a frame, 90 ms without Mesa's disk cache. Each
+// case below renders frames of an orbit in one of the pass configurations
+// (each draw, colouring and projection; the opaque context; the near-plane
+// path; the raster baseline; the device sort) and checks that the heap in
+// use after the frames is what it was after the first few.
+#include "VkTestSupport.hpp"
+
+#include "mesh/Generators.hpp"
+#include "pt/Sorter.hpp"
+
+#include <malloc.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ptvk::test {
+namespace {
+
+// Bytes in use in the C heap (small blocks and mmapped ones).
+double heap_in_use() {
+    const struct mallinfo2 mi = mallinfo2();
+    return double(mi.uordblks) + double(mi.hblkhd);
+}
+
+TetMesh small_grid() {
+    GridGenerator g;
+    g.cells = {5, 5, 5};
+    g.field = GeneratorField::Blobs;
+    return generate_grid(g);
+}
+
+struct HeapCase {
+    std::string name;
+    std::function<void(Scene&)> configure;
+    bool raster_baseline = false;
+    // What one of the frames at least must show for the case to test what
+    // it names.
+    std::function<bool(const FrameStats&)> ran = [](const FrameStats&) { return true; };
+};
+
+std::vector<HeapCase> heap_cases() {
+    const auto ortho = [](Scene& s) { s.camera.projection = Projection::Orthographic; };
+    return {
+        {"silhouette, pre-integrated, perspective", [](Scene&) {}, false,
+         [](const FrameStats& st) { return st.draw_path == "silhouette"; }},
+        {"silhouette, average, orthographic", [&](Scene& s) { s.render.colouring = Colouring::Average; ortho(s); }},
+        {"indexed, pre-integrated, orthographic", [&](Scene& s) { s.render.draw = DrawPath::Indexed; ortho(s); },
+         false, [](const FrameStats& st) { return st.draw_path == "indexed"; }},
+        {"pull, average, perspective",
+         [](Scene& s) {
+             s.render.draw = DrawPath::Pull;
+             s.render.colouring = Colouring::Average;
+         },
+         false, [](const FrameStats& st) { return st.draw_path == "pull"; }},
+        {"device radix sort", [](Scene& s) { s.render.sort = std::string(kGpuRadixSpec); }, false,
+         [](const FrameStats& st) { return st.sorter == kGpuRadixSpec; }},
+        {"opaque context, orthographic",
+         [&](Scene& s) {
+             ContextDesc c;
+             c.gltf = std::filesystem::path(PTVK_TEST_DATA) / "gltf" / "quad_half.gltf";
+             s.context = c;
+             ortho(s);
+         }},
+        {"near-plane path (eye inside the mesh)",
+         [](Scene& s) {
+             s.camera.eye = glm::dvec3(0.1, 0.05, 0.2);
+             s.camera.target = glm::dvec3(0.0, 0.0, -1.0);
+             s.camera.fov_y_deg = 60.0;
+         },
+         false, [](const FrameStats& st) { return st.per_class[5] > 0; }},
+        {"raster baseline", [](Scene& s) { s.render.raster_baseline = true; }, true},
+    };
+}
+
+// 20 frames after 4: the heap may not grow by 1 MiB. The leak this catches
+// kept a compiled shader a frame per branching shader, 0.1 to 1.1 MB each
+// on this mesh; an allocator that caches freed blocks does not count here
+// (mallinfo2's bytes in use).
+TEST_F(VkTest, PassesCompileOncePerPipeline) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer replaces the heap that mallinfo2 reports";
+#endif
+    const TetMesh mesh = small_grid();
+    for (const HeapCase& c : heap_cases()) {
+        Scene s = basic_scene(32, 32, Colouring::Preintegrated);
+        s.render.psi_size = 64;
+        s.camera.orbit.frames = 24;
+        s.camera.orbit.degrees = 90.0;
+        c.configure(s);
+        auto setup = RenderSetup::create_on(*device, s, mesh);
+        ASSERT_TRUE(setup.ok()) << c.name << ": " << setup.error().message;
+        bool ran = false;
+        const auto frame = [&](std::uint32_t f) -> Result<void> {
+            PTVK_TRY(FrameStats st, (*setup)->renderer().render((*setup)->frame_camera(f, 24)));
+            ran = ran || c.ran(st);
+            if (c.raster_baseline) {
+                PTVK_TRY(double ms, (*setup)->renderer().render_raster_baseline());
+                (void)ms;
+            }
+            return success();
+        };
+        for (std::uint32_t f = 0; f < 4; ++f) ASSERT_TRUE(frame(f).ok()) << c.name;
+        const double before = heap_in_use();
+        for (std::uint32_t f = 4; f < 24; ++f) {
+            const Result<void> r = frame(f);
+            ASSERT_TRUE(r.ok()) << c.name << ": " << r.error().message;
+        }
+        const double grown = heap_in_use() - before;
+        EXPECT_TRUE(ran) << c.name << ": the frames did not run what the case names";
+        EXPECT_LT(grown, 1024.0 * 1024.0) << c.name << ": the heap grew by " << grown / 1e6 << " MB over 20 frames";
+        std::printf("%s: heap %+.3f MB over 20 frames\n", c.name.c_str(), grown / 1e6);
+    }
+}
+
+}  // namespace
+}  // namespace ptvk::test
