@@ -114,6 +114,7 @@ set(PTVK_GPU_SOURCES
     engine/vk/Commands.cpp
     engine/vk/Descriptors.cpp
     engine/vk/Device.cpp
+    engine/vk/HostHeap.cpp
     engine/vk/Image.cpp
     engine/vk/MemoryTracker.cpp
     engine/vk/Pipeline.cpp

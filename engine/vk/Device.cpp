@@ -1,6 +1,7 @@
 #include "vk/Device.hpp"
 
 #include "vk/Check.hpp"
+#include "vk/HostHeap.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -319,6 +320,7 @@ Result<std::unique_ptr<Device>> Device::create(const DeviceOptions& opts) {
     PTVK_TRY(d->device_, make_logical_device(d->physical_, d->queue_family_, enabled, opts.swapchain));
     vkGetDeviceQueue(d->device_, d->queue_family_, 0, &d->queue_);
     d->memory_ = std::make_unique<MemoryTracker>(d->device_, d->mem_props_);
+    if (d->info_.type == "cpu") keep_freed_heap_for_cpu_device();
     return d;
 }
 
