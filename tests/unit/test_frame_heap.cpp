@@ -78,10 +78,13 @@ std::vector<HeapCase> heap_cases() {
     };
 }
 
-// 20 frames after 4: the heap may not grow by 1 MiB. The leak this catches
-// kept a compiled shader a frame per branching shader, 0.1 to 1.1 MB each
-// on this mesh; an allocator that caches freed blocks does not count here
-// (mallinfo2's bytes in use).
+// 20 frames after 4: the heap may not grow by 4 MiB. The leak this catches
+// kept a compiled shader a frame per branching shader: the old shaders grew
+// the heap by 26 to 61 MB over these frames in every case, the old fan
+// shaders alone by 26 and 32 MB in the near-plane and baseline cases. The
+// heap in use moves by up to 0.7 MB between frames without a leak (what
+// lavapipe holds when a frame ends); freed blocks an allocator keeps do
+// not count (mallinfo2's bytes in use).
 TEST_F(VkTest, PassesCompileOncePerPipeline) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "AddressSanitizer replaces the heap that mallinfo2 reports";
@@ -113,7 +116,7 @@ TEST_F(VkTest, PassesCompileOncePerPipeline) {
         }
         const double grown = heap_in_use() - before;
         EXPECT_TRUE(ran) << c.name << ": the frames did not run what the case names";
-        EXPECT_LT(grown, 1024.0 * 1024.0) << c.name << ": the heap grew by " << grown / 1e6 << " MB over 20 frames";
+        EXPECT_LT(grown, 4.0 * 1024.0 * 1024.0) << c.name << ": the heap grew by " << grown / 1e6 << " MB over 20 frames";
         std::printf("%s: heap %+.3f MB over 20 frames\n", c.name.c_str(), grown / 1e6);
     }
 }
