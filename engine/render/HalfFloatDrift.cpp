@@ -1,5 +1,7 @@
 #include "render/HalfFloatDrift.hpp"
 
+#include "pt/CpuClassifier.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -24,33 +26,54 @@ double projected_area_px(const std::array<glm::dvec2, 4>& p) {
     return 0.5 * sum;
 }
 
-}  // namespace
-
-HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
-                                        const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
-                                        const PtRenderer::Classification& cls, const std::vector<float>& rgba) {
-    HalfFloatDrift d;
+// The summed footprints (pixels) of the tets the frame draws with a fan
+// (classes 1 to 4), and of their per-layer alpha times the footprint. Each
+// tet's thickness at the thick vertex is the CPU classifier's, in double:
+// the classification's own (geom z) is 0 under the silhouette draw, whose
+// record gather makes the thick vertex itself, and the per-layer alpha
+// read 0 there.
+struct Layers {
+    double area = 0.0, alpha_area = 0.0;
+};
+Layers frame_layers(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam, const glm::dvec3& origin,
+                    std::uint32_t width, std::uint32_t height, const PtRenderer::Classification& cls) {
     const glm::dmat4 pv = cam.proj * cam.view;
+    const CpuCamera cc{cam.view, cam.proj, cam.eye, cam.ortho};
+    const Scene defaults;
     const auto& s = mesh.scalar();
-    double area_sum = 0.0, alpha_area = 0.0;
+    Layers l;
     for (std::size_t t = 0; t < mesh.tets.size() && 4 * t + 3 < cls.geom.size(); ++t) {
         std::uint32_t word;
         std::memcpy(&word, &cls.geom[4 * t + 3], 4);
         const std::uint32_t c = word & 7u;
         if (c < 1 || c > 4) continue;  // discarded, or the near-plane path (rare)
         std::array<glm::dvec2, 4> p;
-        double s_mean = 0.0;
+        std::array<glm::dvec3, 4> world;
+        std::array<double, 4> scalar;
         for (int k = 0; k < 4; ++k) {
             const std::uint32_t v = mesh.tets[t][k];
-            const glm::dvec4 q = pv * glm::dvec4(mesh.positions[v] - origin, 1.0);
+            world[k] = mesh.positions[v] - origin;
+            scalar[k] = v < s.size() ? s[v] : 0.0;
+            const glm::dvec4 q = pv * glm::dvec4(world[k], 1.0);
             p[k] = glm::dvec2((q.x / q.w + 1.0) * 0.5 * width, (q.y / q.w + 1.0) * 0.5 * height);
-            s_mean += 0.25 * (v < s.size() ? s[v] : 0.0);
         }
+        const double s_mean = 0.25 * (scalar[0] + scalar[1] + scalar[2] + scalar[3]);
+        const double thickness = classify_tet(world, scalar, cc, defaults.render.zero_tolerance).thickness;
         const double area = projected_area_px(p);
-        const double a = -std::expm1(-tf.tau_at(s_mean) * double(cls.geom[4 * t + 2]) / 3.0);
-        area_sum += area;
-        alpha_area += area * a;
+        l.area += area;
+        l.alpha_area += area * -std::expm1(-tf.tau_at(s_mean) * thickness / 3.0);
     }
+    return l;
+}
+
+}  // namespace
+
+HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
+                                        const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
+                                        const PtRenderer::Classification& cls, const std::vector<float>& rgba) {
+    HalfFloatDrift d;
+    const Layers layers_in = frame_layers(mesh, tf, cam, origin, width, height, cls);
+    const double area_sum = layers_in.area, alpha_area = layers_in.alpha_area;
     std::size_t covered = 0;
     for (std::size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0.0f ? 1 : 0;
     if (covered == 0 || area_sum <= 0.0) return d;

@@ -39,7 +39,9 @@ inline constexpr double kHalfFloatWarnAt = 1.0 / 255.0;
 inline constexpr double kHalfUnitRoundoff = 1.0 / 2048.0;
 
 // `tf`: resolved to data units; `cls`: the frame's classification
-// (PtRenderer::read_classification); `rgba`: the frame's image (coverage).
+// (PtRenderer::read_classification), for which tets the frame drew (their
+// thickness is recomputed in double: the silhouette draw's classification
+// writes none); `rgba`: the frame's image (coverage).
 HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
                                         const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
                                         const PtRenderer::Classification& cls, const std::vector<float>& rgba);

@@ -7,6 +7,7 @@
 #include "pt/CaseTable.hpp"
 #include "pt/CpuClassifier.hpp"
 #include "pt/OpticalModel.hpp"
+#include "render/HalfFloatDrift.hpp"
 #include "vk/Pipeline.hpp"
 
 #include <glm/geometric.hpp>
@@ -565,6 +566,35 @@ TEST_F(VkTest, HalfFloatFramebuffer) {
     for (std::size_t i = 3; i < img->size(); i += 4) worst = std::max(worst, std::abs((*img)[i] - alpha));
     EXPECT_LT(worst, 2e-3);
     EXPECT_GT(worst, 0.0) << "half-float accumulation cannot be exact here";
+}
+
+// The RGBA16F drift prediction reads the same frame statistics whichever
+// draw ran: the silhouette draw's classification writes no thickness
+// (geom z = 0), and its per-layer alpha read 0 (a prediction of N layers
+// where 1/alpha bounds them).
+TEST_F(VkTest, HalfFloatDriftIsTheSameInEveryDraw) {
+    const TetMesh mesh = slab(0.37);
+    std::vector<HalfFloatDrift> drifts;
+    for (DrawPath d : {DrawPath::Silhouette, DrawPath::Indexed, DrawPath::Pull}) {
+        Scene s = basic_scene(32, 32, Colouring::Average);
+        s.render.framebuffer = FramebufferFormat::Rgba16f;
+        s.render.draw = d;
+        look_down_at_slab(s);
+        auto setup = RenderSetup::create_on(*device, s, mesh);
+        ASSERT_TRUE(setup.ok()) << setup.error().message;
+        const CameraState cam = (*setup)->frame_camera(0, 1);
+        ASSERT_TRUE((*setup)->renderer().render(cam).ok());
+        auto pixels = (*setup)->renderer().read_image();
+        auto cls = (*setup)->renderer().read_classification();
+        ASSERT_TRUE(pixels.ok() && cls.ok());
+        drifts.push_back(predict_half_float_drift(mesh, s.tf.resolved_for(mesh.scalar_range()), cam,
+                                                  (*setup)->origin(), 32, 32, *cls, *pixels));
+    }
+    EXPECT_GT(drifts[0].layer_alpha, 0.01) << "tau 2 over cells 0.12 thick";
+    for (std::size_t i = 1; i < drifts.size(); ++i) {
+        EXPECT_NEAR(drifts[i].layer_alpha, drifts[0].layer_alpha, 1e-9 + 1e-6 * drifts[0].layer_alpha) << i;
+        EXPECT_DOUBLE_EQ(drifts[i].depth_complexity, drifts[0].depth_complexity) << i;
+    }
 }
 
 // Changing the transfer function re-uploads the 1D texture only: the psi
