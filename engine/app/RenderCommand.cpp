@@ -191,8 +191,7 @@ Result<int> run_render(const CommonArgs& a) {
     if (scene.render.framebuffer == FramebufferFormat::Rgba16f) {
         const TetMesh& mesh = setup->mesh();
         PTVK_TRY(auto cls, setup->renderer().read_classification());
-        drift = predict_half_float_drift(mesh, scene.tf.resolved_for(mesh.scalar_range()), fr.last_cam,
-                                         setup->origin(), scene.image.width, scene.image.height, cls, pixels);
+        drift = predict_half_float_drift(mesh, scene, fr.last_cam, setup->origin(), cls, pixels);
         if (drift->warn) std::fprintf(stderr, "ptvk render: warning: %s\n", drift->message.c_str());
     }
     PTVK_CHECK_OK(write_image(paths.image, RgbaImage{scene.image.width, scene.image.height, std::move(pixels)},

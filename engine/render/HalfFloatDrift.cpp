@@ -35,11 +35,12 @@ double projected_area_px(const std::array<glm::dvec2, 4>& p) {
 struct Layers {
     double area = 0.0, alpha_area = 0.0;
 };
-Layers frame_layers(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam, const glm::dvec3& origin,
-                    std::uint32_t width, std::uint32_t height, const PtRenderer::Classification& cls) {
+Layers frame_layers(const TetMesh& mesh, const Scene& scene, const CameraState& cam, const glm::dvec3& origin,
+                    const PtRenderer::Classification& cls) {
+    const TransferFunction tf = scene.tf.resolved_for(mesh.scalar_range());
+    const double width = scene.image.width, height = scene.image.height;
     const glm::dmat4 pv = cam.proj * cam.view;
     const CpuCamera cc{cam.view, cam.proj, cam.eye, cam.ortho};
-    const Scene defaults;
     const auto& s = mesh.scalar();
     Layers l;
     for (std::size_t t = 0; t < mesh.tets.size() && 4 * t + 3 < cls.geom.size(); ++t) {
@@ -58,7 +59,7 @@ Layers frame_layers(const TetMesh& mesh, const TransferFunction& tf, const Camer
             p[k] = glm::dvec2((q.x / q.w + 1.0) * 0.5 * width, (q.y / q.w + 1.0) * 0.5 * height);
         }
         const double s_mean = 0.25 * (scalar[0] + scalar[1] + scalar[2] + scalar[3]);
-        const double thickness = classify_tet(world, scalar, cc, defaults.render.zero_tolerance).thickness;
+        const double thickness = classify_tet(world, scalar, cc, scene.render.zero_tolerance).thickness;
         const double area = projected_area_px(p);
         l.area += area;
         l.alpha_area += area * -std::expm1(-tf.tau_at(s_mean) * thickness / 3.0);
@@ -68,11 +69,11 @@ Layers frame_layers(const TetMesh& mesh, const TransferFunction& tf, const Camer
 
 }  // namespace
 
-HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
-                                        const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
-                                        const PtRenderer::Classification& cls, const std::vector<float>& rgba) {
+HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const Scene& scene, const CameraState& cam,
+                                        const glm::dvec3& origin, const PtRenderer::Classification& cls,
+                                        const std::vector<float>& rgba) {
     HalfFloatDrift d;
-    const Layers layers_in = frame_layers(mesh, tf, cam, origin, width, height, cls);
+    const Layers layers_in = frame_layers(mesh, scene, cam, origin, cls);
     const double area_sum = layers_in.area, alpha_area = layers_in.alpha_area;
     std::size_t covered = 0;
     for (std::size_t i = 3; i < rgba.size(); i += 4) covered += rgba[i] > 0.0f ? 1 : 0;

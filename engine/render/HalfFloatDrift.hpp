@@ -38,12 +38,13 @@ struct HalfFloatDrift {
 inline constexpr double kHalfFloatWarnAt = 1.0 / 255.0;
 inline constexpr double kHalfUnitRoundoff = 1.0 / 2048.0;
 
-// `tf`: resolved to data units; `cls`: the frame's classification
-// (PtRenderer::read_classification), for which tets the frame drew (their
-// thickness is recomputed in double: the silhouette draw's classification
-// writes none); `rgba`: the frame's image (coverage).
-HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const TransferFunction& tf, const CameraState& cam,
-                                        const glm::dvec3& origin, std::uint32_t width, std::uint32_t height,
-                                        const PtRenderer::Classification& cls, const std::vector<float>& rgba);
+// `scene`: the frame's (its TF, image size and zero tolerance); `cls`: the
+// frame's classification (PtRenderer::read_classification), for which
+// tets the frame drew (their thickness is recomputed in double: the
+// silhouette draw's classification writes none); `rgba`: the frame's image
+// (coverage).
+HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const Scene& scene, const CameraState& cam,
+                                        const glm::dvec3& origin, const PtRenderer::Classification& cls,
+                                        const std::vector<float>& rgba);
 
 }  // namespace ptvk

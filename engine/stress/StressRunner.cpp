@@ -39,8 +39,7 @@ Result<Render> render_pt(RenderSetup& setup, const CameraState& cam, bool blind_
     PTVK_TRY(r.pixels, setup.renderer().read_image());
     if (s.render.framebuffer == FramebufferFormat::Rgba16f) {
         PTVK_TRY(auto cls, setup.renderer().read_classification());
-        r.drift = predict_half_float_drift(mesh, s.tf.resolved_for(mesh.scalar_range()), cam, setup.origin(),
-                                           s.image.width, s.image.height, cls, r.pixels);
+        r.drift = predict_half_float_drift(mesh, s, cam, setup.origin(), cls, r.pixels);
         if (blind_drift) {
             r.drift.depth_complexity = 1.0;
             r.drift.predicted = kHalfUnitRoundoff;

@@ -587,8 +587,7 @@ TEST_F(VkTest, HalfFloatDriftIsTheSameInEveryDraw) {
         auto pixels = (*setup)->renderer().read_image();
         auto cls = (*setup)->renderer().read_classification();
         ASSERT_TRUE(pixels.ok() && cls.ok());
-        drifts.push_back(predict_half_float_drift(mesh, s.tf.resolved_for(mesh.scalar_range()), cam,
-                                                  (*setup)->origin(), 32, 32, *cls, *pixels));
+        drifts.push_back(predict_half_float_drift(mesh, s, cam, (*setup)->origin(), *cls, *pixels));
     }
     EXPECT_GT(drifts[0].layer_alpha, 0.01) << "tau 2 over cells 0.12 thick";
     for (std::size_t i = 1; i < drifts.size(); ++i) {
