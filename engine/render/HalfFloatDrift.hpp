@@ -40,9 +40,11 @@ inline constexpr double kHalfUnitRoundoff = 1.0 / 2048.0;
 
 // `scene`: the frame's (its TF, image size and zero tolerance); `cls`: the
 // frame's classification (PtRenderer::read_classification), for which
-// tets the frame drew (their thickness is recomputed in double: the
-// silhouette draw's classification writes none); `rgba`: the frame's image
-// (coverage).
+// tets the frame drew with a fan (their thickness is recomputed in double
+// by the CPU classifier, under a second for W1's 622,938 tets, once a render:
+// the silhouette draw's classification writes none; a tet the CPU classes
+// otherwise than the device counts with its CPU thickness, 0 for a tet it
+// discards); `rgba`: the frame's image (coverage).
 HalfFloatDrift predict_half_float_drift(const TetMesh& mesh, const Scene& scene, const CameraState& cam,
                                         const glm::dvec3& origin, const PtRenderer::Classification& cls,
                                         const std::vector<float>& rgba);

@@ -1,6 +1,8 @@
 #include "vk/HostHeap.hpp"
 
+#if defined(__GLIBC__)
 #include <malloc.h>
+#endif
 
 namespace ptvk::vk {
 

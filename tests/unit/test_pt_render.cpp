@@ -571,7 +571,8 @@ TEST_F(VkTest, HalfFloatFramebuffer) {
 // The RGBA16F drift prediction reads the same frame statistics whichever
 // draw ran: the silhouette draw's classification writes no thickness
 // (geom z = 0), and its per-layer alpha read 0 (a prediction of N layers
-// where 1/alpha bounds them).
+// where 1/alpha bounds them). The alpha bound below is what catches that;
+// the draws' agreement checks that they drew the same tets.
 TEST_F(VkTest, HalfFloatDriftIsTheSameInEveryDraw) {
     const TetMesh mesh = slab(0.37);
     std::vector<HalfFloatDrift> drifts;
