@@ -29,9 +29,10 @@ layout(std140, set = 0, binding = PT_FRAME_BINDING) uniform Frame {
 // or a ?: whose sides are not plain variables, which glslang compiles as
 // one): lavapipe (Mesa 22.3) inlines the uniforms that a branch condition
 // depends on alone, and compiles the shader again each time its
-// descriptors are bound, every frame, keeping each copy (W1's
-// classification: 2.5 ms and 1.1 MB a frame; 90 ms without its disk
-// cache). llvmpipe runs both sides of a branch anyway. A branch that
+// descriptors are bound, every frame, keeping each copy (the
+// classification's branch: 1.1 MB and 2.5 ms a frame on Spx at 64², 93 ms
+// with Mesa's disk cache off, 5-6 ms of W1's classify stage). llvmpipe
+// runs both sides of a branch anyway. A branch that
 // survives Mesa's own if-to-select pass grows the heap a frame, which
 // tests/unit/test_frame_heap.cpp checks in each pass configuration.
 bool frame_is_ortho() { return frame.eye_ortho.w > 0.5; }
