@@ -283,7 +283,7 @@ Result<FrameStats> PtRenderer::render(const CameraState& cam) {
     VkCommandBuffer cmd = m.cmd_classify;
     PTVK_VK_CHECK(vkResetCommandBuffer(cmd, 0));
     vk::begin_commands(cmd);
-    m.queries->reset(cmd);
+    m.queries->reset(cmd, 0, 2);
     m.classify->record_setup(cmd);
     m.queries->write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     const std::uint32_t classified = m.inputs->classified_count();

@@ -7,7 +7,6 @@ namespace ptvk::vk {
 Result<TimestampQueries> TimestampQueries::create(Device& device, std::uint32_t count) {
     TimestampQueries q;
     q.device_ = &device;
-    q.count_ = count;
     VkQueryPoolCreateInfo ci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     ci.queryType = VK_QUERY_TYPE_TIMESTAMP;
     ci.queryCount = count;
@@ -16,8 +15,6 @@ Result<TimestampQueries> TimestampQueries::create(Device& device, std::uint32_t 
     q.pool_ = QueryPoolHandle(device, pool);
     return q;
 }
-
-void TimestampQueries::reset(VkCommandBuffer cmd) { vkCmdResetQueryPool(cmd, pool_, 0, count_); }
 
 void TimestampQueries::reset(VkCommandBuffer cmd, std::uint32_t first, std::uint32_t count) {
     vkCmdResetQueryPool(cmd, pool_, first, count);

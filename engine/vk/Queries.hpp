@@ -16,8 +16,8 @@ using QueryPoolHandle = Handle<VkQueryPool, vkDestroyQueryPool>;
 class TimestampQueries {
 public:
     static Result<TimestampQueries> create(Device& device, std::uint32_t count);
-    void reset(VkCommandBuffer cmd);
-    // Queries first .. first + count - 1 only.
+    // Resets queries first .. first + count - 1: each submission resets the
+    // ones it writes.
     void reset(VkCommandBuffer cmd, std::uint32_t first, std::uint32_t count);
     void write(VkCommandBuffer cmd, std::uint32_t index, VkPipelineStageFlags2 stage);
     // Milliseconds between query `from` and query `to` (after the submit
@@ -27,7 +27,6 @@ public:
 private:
     Device* device_ = nullptr;
     QueryPoolHandle pool_;
-    std::uint32_t count_ = 0;
 };
 
 }  // namespace ptvk::vk
